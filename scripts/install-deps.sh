@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Tessera's build and tests need. Idempotent; run as root.
+set -euo pipefail
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+pkgs=(
+  build-essential cmake pkg-config ccache
+  libcairo2-dev librsvg2-dev libeigen3-dev libopencv-dev libhpdf-dev
+  libboost-program-options-dev catch2 libtomlplusplus-dev libpng-dev libtiff-dev
+  ghostscript qpdf poppler-utils
+)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

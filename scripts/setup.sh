@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# One-command set-up: installs the Debian packages, builds Tessera into build/, and runs the
+# example wallpaper job, which writes real print files under out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"

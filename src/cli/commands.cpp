@@ -1,0 +1,14 @@
+#include "cli/cli.hpp"
+
+namespace tessera::cli {
+
+int run_command(const Args& args);
+
+const std::vector<Command>& commands() {
+    static const std::vector<Command> list = {
+        {"run", "run every section of a job file", run_command},
+    };
+    return list;
+}
+
+}  // namespace tessera::cli

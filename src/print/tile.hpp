@@ -1,0 +1,45 @@
+// Seamless repeat tiles (straight repeat): placed SVG elements drawn with librsvg into Cairo,
+// each element that crosses the tile border also drawn at its wrapped copies, written as
+// PDF and SVG (vector) and PNG and TIFF (raster at the tile's dpi, DPI recorded).
+//
+// Tile coordinates are millimetres, origin at the top-left corner, x to the right, y down;
+// angles turn +x towards +y (clockwise as seen on the page).
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "core/colour.hpp"
+#include "print/element.hpp"
+#include "print/element_proxy.hpp"
+
+namespace tessera::print {
+
+// One placed element: its proxy's centre and proxy's major-axis angle in the tile, and its
+// class (index into the tile's classes). Positions outside the tile are wrapped into it.
+struct Placement {
+    double x_mm = 0, y_mm = 0, angle_rad = 0;
+    int cls = 0;
+};
+
+struct TileClass {
+    Element element;
+    double size_mm = 0;  // the element's longer side
+    Proxy proxy;         // as fitted by fit_proxy(element, size_mm, ...)
+};
+
+struct TileSpec {
+    double width_mm = 0, height_mm = 0, dpi = 300;
+    std::optional<Rgb> background;  // none = transparent
+};
+
+enum class TileFormat { Pdf, Svg, Png, Tiff };
+
+// Writes stem.pdf, stem.svg, stem.png, stem.tiff (those asked for), each atomically.
+// Same inputs give byte-identical files. Throws tessera::Error if the raster would be too
+// large (see check_raster_size) before writing anything.
+void write_tile(const TileSpec& spec, const std::vector<TileClass>& classes,
+                const std::vector<Placement>& placements, const std::filesystem::path& stem,
+                const std::vector<TileFormat>& formats);
+
+}  // namespace tessera::print

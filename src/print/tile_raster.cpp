@@ -1,0 +1,83 @@
+#include "print/tile_raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "print/tile_cairo.hpp"
+
+namespace tessera::print {
+
+namespace {
+
+constexpr long kChunkPixels = 4096;
+
+// Cairo's ARGB32 is premultiplied, native-endian 0xAARRGGBB.
+void unpremultiply(const std::uint32_t* src, long n, int channels, std::uint8_t* dst) {
+    for (long i = 0; i < n; ++i, dst += channels) {
+        const std::uint32_t p = src[i];
+        const unsigned a = p >> 24;
+        const unsigned c[3] = {(p >> 16) & 255u, (p >> 8) & 255u, p & 255u};
+        for (int k = 0; k < 3; ++k) dst[k] = a == 0 ? 0 : static_cast<std::uint8_t>(std::min(255u, (c[k] * 255u + a / 2) / a));
+        if (channels == 4) dst[3] = static_cast<std::uint8_t>(a);
+    }
+}
+
+}  // namespace
+
+RasterSize raster_size(const TileSpec& spec) {
+    const auto px = [&](double mm) { return std::max(1.0, std::round(mm / 25.4 * spec.dpi)); };
+    const double w = px(spec.width_mm), h = px(spec.height_mm);
+    const double cap = static_cast<double>(kMaxRasterSide);
+    return {static_cast<long>(std::min(w, cap + 1)), static_cast<long>(std::min(h, cap + 1))};
+}
+
+void check_raster_size(const TileSpec& spec) {
+    const RasterSize s = raster_size(spec);
+    if (!(spec.dpi > 0) || s.width > kMaxRasterSide || s.height > kMaxRasterSide ||
+        double(s.width) * double(s.height) > kMaxRasterPixels)
+        throw Error("tile raster of " + std::to_string(spec.width_mm / 25.4 * spec.dpi) + " x " +
+                    std::to_string(spec.height_mm / 25.4 * spec.dpi) + " px is too large (at most " +
+                    std::to_string(kMaxRasterSide) + " px a side and 2e9 px in all)");
+}
+
+Raster rasterise(const Scene& scene, const std::vector<ElementRenderer>& renderers, const TileSpec& spec) {
+    Raster r;
+    const RasterSize size = raster_size(spec);
+    r.width = size.width;
+    r.height = size.height;
+    r.channels = scene.background ? 3 : 4;
+    r.dpi = spec.dpi;
+    const double sx = r.width / scene.width, sy = r.height / scene.height;
+    r.fill = [&scene, &renderers, r, sx, sy](long y0, long rows, std::uint8_t* out) {
+        for (long x0 = 0; x0 < r.width; x0 += kChunkPixels) {
+            const long cw = std::min(kChunkPixels, r.width - x0);
+            for (long ry = 0; ry < rows; ry += kChunkPixels) {
+                const long ch = std::min(kChunkPixels, rows - ry);
+                const SurfacePtr s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(cw), int(ch)));
+                check_surface(s.get(), "raster band");
+                {
+                    const CairoPtr cr(cairo_create(s.get()));
+                    cairo_translate(cr.get(), -double(x0), -double(y0 + ry));
+                    cairo_scale(cr.get(), sx, sy);
+                    draw_scene(cr.get(), scene, renderers,
+                               {x0 / sx, (y0 + ry) / sy, (x0 + cw) / sx, (y0 + ry + ch) / sy});
+                }
+                cairo_surface_flush(s.get());
+                const unsigned char* data = cairo_image_surface_get_data(s.get());
+                const int stride = cairo_image_surface_get_stride(s.get());
+                for (long y = 0; y < ch; ++y)
+                    unpremultiply(reinterpret_cast<const std::uint32_t*>(data + y * stride), cw, r.channels,
+                                  out + ((ry + y) * r.width + x0) * r.channels);
+            }
+        }
+    };
+    return r;
+}
+
+long band_rows(const Raster& r) {
+    const long bytes_per_row = r.width * r.channels;
+    return std::clamp((32L << 20) / std::max(1L, bytes_per_row), 1L, std::max(1L, r.height));
+}
+
+}  // namespace tessera::print

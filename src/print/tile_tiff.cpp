@@ -1,0 +1,64 @@
+#include "print/tile_tiff.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+#include <tiffio.h>
+#include <vector>
+
+#include "core/atomic_file.hpp"
+
+namespace tessera::print {
+
+namespace {
+
+struct TiffCloser {
+    void operator()(TIFF* t) const { TIFFClose(t); }
+};
+
+// Rows per strip: about 64 KiB, the size TIFF readers are tuned for.
+std::uint32_t strip_rows(const Raster& r) {
+    return std::uint32_t(std::max(1L, 65536L / (r.width * r.channels)));
+}
+
+}  // namespace
+
+void write_tiff(const std::filesystem::path& path, const Raster& r) {
+    AtomicOutput out(path);
+    {
+        // "w8" would be BigTIFF; classic TIFF holds up to 4 GiB, beyond the raster limits.
+        std::unique_ptr<TIFF, TiffCloser> t(TIFFOpen(out.temp().c_str(), "w"));
+        if (!t) throw std::runtime_error("cannot write " + out.temp().string());
+        TIFF* tif = t.get();
+        TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, std::uint32_t(r.width));
+        TIFFSetField(tif, TIFFTAG_IMAGELENGTH, std::uint32_t(r.height));
+        TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, std::uint16_t(r.channels));
+        TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, std::uint16_t(8));
+        TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_RGB);
+        TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
+        TIFFSetField(tif, TIFFTAG_ORIENTATION, ORIENTATION_TOPLEFT);
+        TIFFSetField(tif, TIFFTAG_COMPRESSION, COMPRESSION_ADOBE_DEFLATE);
+        TIFFSetField(tif, TIFFTAG_PREDICTOR, PREDICTOR_HORIZONTAL);
+        TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, strip_rows(r));
+        TIFFSetField(tif, TIFFTAG_RESOLUTIONUNIT, RESUNIT_INCH);
+        TIFFSetField(tif, TIFFTAG_XRESOLUTION, float(r.dpi));
+        TIFFSetField(tif, TIFFTAG_YRESOLUTION, float(r.dpi));
+        if (r.channels == 4) {
+            const std::uint16_t extra[] = {EXTRASAMPLE_UNASSALPHA};
+            TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, std::uint16_t(1), extra);
+        }
+        const long step = band_rows(r);
+        std::vector<std::uint8_t> band(static_cast<std::size_t>(step * r.width * r.channels));
+        for (long y0 = 0; y0 < r.height; y0 += step) {
+            const long n = std::min(step, r.height - y0);
+            r.fill(y0, n, band.data());
+            for (long y = 0; y < n; ++y)
+                if (TIFFWriteScanline(tif, band.data() + y * r.width * r.channels, std::uint32_t(y0 + y), 0) < 0)
+                    throw std::runtime_error("libtiff failed writing " + path.string());
+        }
+        if (!TIFFFlush(tif)) throw std::runtime_error("libtiff failed writing " + path.string());
+    }
+    out.commit();
+}
+
+}  // namespace tessera::print

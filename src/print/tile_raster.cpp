@@ -10,8 +10,6 @@ namespace tessera::print {
 
 namespace {
 
-constexpr long kChunkPixels = 4096;
-
 // Cairo's ARGB32 is premultiplied, native-endian 0xAARRGGBB.
 void unpremultiply(const std::uint32_t* src, long n, int channels, std::uint8_t* dst) {
     for (long i = 0; i < n; ++i, dst += channels) {
@@ -41,7 +39,8 @@ void check_raster_size(const TileSpec& spec) {
                     std::to_string(kMaxRasterSide) + " px a side and 2e9 px in all)");
 }
 
-Raster rasterise(const Scene& scene, const std::vector<ElementRenderer>& renderers, const TileSpec& spec) {
+Raster rasterise(const Scene& scene, const std::vector<ElementRenderer>& renderers, const TileSpec& spec,
+                 long chunk_pixels) {
     Raster r;
     const RasterSize size = raster_size(spec);
     r.width = size.width;
@@ -49,11 +48,11 @@ Raster rasterise(const Scene& scene, const std::vector<ElementRenderer>& rendere
     r.channels = scene.background ? 3 : 4;
     r.dpi = spec.dpi;
     const double sx = r.width / scene.width, sy = r.height / scene.height;
-    r.fill = [&scene, &renderers, r, sx, sy](long y0, long rows, std::uint8_t* out) {
-        for (long x0 = 0; x0 < r.width; x0 += kChunkPixels) {
-            const long cw = std::min(kChunkPixels, r.width - x0);
-            for (long ry = 0; ry < rows; ry += kChunkPixels) {
-                const long ch = std::min(kChunkPixels, rows - ry);
+    r.fill = [&scene, &renderers, r, sx, sy, chunk_pixels](long y0, long rows, std::uint8_t* out) {
+        for (long x0 = 0; x0 < r.width; x0 += chunk_pixels) {
+            const long cw = std::min(chunk_pixels, r.width - x0);
+            for (long ry = 0; ry < rows; ry += chunk_pixels) {
+                const long ch = std::min(chunk_pixels, rows - ry);
                 const SurfacePtr s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(cw), int(ch)));
                 check_surface(s.get(), "raster band");
                 {

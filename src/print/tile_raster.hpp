@@ -29,8 +29,14 @@ struct Raster {
     std::function<void(long y0, long rows, std::uint8_t* out)> fill;
 };
 
-// The raster references scene and renderers, which must outlive it.
-Raster rasterise(const Scene& scene, const std::vector<ElementRenderer>& renderers, const TileSpec& spec);
+// Side of the square chunks each band is drawn in: far below pixman's 32767, and a chunk
+// (64 MiB at most) is all the Cairo memory a band needs.
+constexpr long kChunkPixels = 4096;
+
+// The raster references scene and renderers, which must outlive it. chunk_pixels only
+// changes how the work is cut up, never the pixels.
+Raster rasterise(const Scene& scene, const std::vector<ElementRenderer>& renderers, const TileSpec& spec,
+                 long chunk_pixels = kChunkPixels);
 
 // Rows per band for a writer: bands of about 32 MiB.
 long band_rows(const Raster& r);

@@ -1,0 +1,86 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/rng.hpp"
+#include "print/tile_png.hpp"
+#include "print/tile_raster.hpp"
+#include "print_support.hpp"
+
+using namespace tessera;
+using namespace tessera::print;
+
+namespace {
+
+TileClass sea(const char* name, double size) {
+    TileClass c{load_element(test::source_dir() / "elements/sea" / (std::string(name) + ".svg")), size, {}};
+    c.proxy = fit_proxy(c.element, size, ProxyKind::Auto);
+    return c;
+}
+
+std::vector<std::uint8_t> fill_in_bands(const Raster& r, long band) {
+    std::vector<std::uint8_t> out(std::size_t(r.width * r.height * r.channels));
+    for (long y0 = 0; y0 < r.height; y0 += band)
+        r.fill(y0, std::min(band, r.height - y0), out.data() + y0 * r.width * r.channels);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("raster sizes round the tile's millimetres at its dpi", "[print][raster]") {
+    CHECK(raster_size(TileSpec{50.8, 38.1, 100, std::nullopt}).width == 200);
+    CHECK(raster_size(TileSpec{50.8, 38.1, 100, std::nullopt}).height == 150);
+    CHECK(raster_size(TileSpec{10, 10, 300, std::nullopt}).width == 118);  // 118.11
+    CHECK(raster_size(TileSpec{0.01, 0.01, 72, std::nullopt}).width == 1);
+}
+
+TEST_CASE("cutting the raster into bands and chunks does not change a pixel", "[print][raster]") {
+    const std::vector<TileClass> classes = {sea("fish", 9), sea("tropical-fish", 8), sea("bubble", 5)};
+    const TileSpec spec{30, 25, 150, std::nullopt};
+    Rng rng(7);
+    std::vector<Placement> p;
+    for (int i = 0; i < 25; ++i) p.push_back({rng.uniform(0, 30), rng.uniform(0, 25), rng.uniform(0, 6.3), int(rng.below(3))});
+    const Scene scene = layout_tile(spec, classes, p);
+    const auto renderers = open_renderers(classes);
+    const Raster whole = rasterise(scene, renderers, spec), cut = rasterise(scene, renderers, spec, 37);
+    REQUIRE(whole.width == 177);
+    const auto a = fill_in_bands(whole, whole.height), b = fill_in_bands(cut, 7);
+    // Compared premultiplied, as drawn: colour at alpha 0 vs 1 is noise. Cairo clips and
+    // snaps each chunk's geometry separately, so antialiased edge pixels may differ a little.
+    long differ = 0;
+    int worst = 0;
+    for (std::size_t i = 0; i < a.size(); i += 4)
+        for (int k = 0; k < 4; ++k) {
+            const int d = std::abs(a[i + k] * a[i + 3] - b[i + k] * b[i + 3]) / 255;
+            differ += d > 2;
+            worst = std::max(worst, d);
+        }
+    CAPTURE(differ, worst, a.size());
+    CHECK(worst <= 16);
+    CHECK(differ < 1e-3 * a.size());
+    CHECK(std::count(a.begin(), a.end(), 0) < long(a.size()) * 0.9);  // something was drawn
+}
+
+TEST_CASE("a tile wider than pixman's 32767 px limit renders whole and wraps", "[print][raster]") {
+    test::TempDir dir;
+    const long width = 33000;  // px at 100 dpi
+    const TileSpec spec{width * 0.254, 20 * 0.254, 100, Rgb{1, 1, 1}};
+    const std::vector<TileClass> classes = {sea("bubble", 4)};
+    // One bubble beyond the pixman limit, one across the right edge (so also at the left).
+    const std::vector<Placement> p = {{32900 * 0.254, 10 * 0.254, 0, 0}, {spec.width_mm, 10 * 0.254, 0, 0}};
+    write_png(dir.path / "wide.png", rasterise(layout_tile(spec, classes, p), open_renderers(classes), spec));
+    const cv::Mat img = cv::imread((dir.path / "wide.png").string(), cv::IMREAD_UNCHANGED);
+    REQUIRE(img.cols == width);
+    REQUIRE(img.rows == 20);
+    const auto inked = [&](int x0, int x1) {
+        cv::Mat gray;
+        cv::cvtColor(img.colRange(x0, x1), gray, cv::COLOR_BGR2GRAY);
+        return cv::countNonZero(gray < 200);
+    };
+    CHECK(inked(32890, 32910) > 0);
+    CHECK(inked(0, 5) > 0);
+    CHECK(inked(width - 5, width) > 0);
+    CHECK(inked(100, 32800) == 0);
+}

@@ -1,0 +1,35 @@
+// Value types of the element sampler (thesis ch. 3): per-class proxy parameters, the
+// sampling domain and the placed samples.
+#pragma once
+#include <vector>
+
+namespace tessera::sampler {
+
+struct Vec2 { double x = 0, y = 0; };
+
+// How a class's elements are turned (flow fields come in a later issue).
+enum class Orientation { Fixed, Random, Range };
+
+struct ClassParams {
+    double a = 1, b = 1;      // proxy semi-axes in mm, a along the element's local x axis, b along y (circle: a == b)
+    double ratio = 1;         // relative share of samples of this class (> 0)
+    double spacing = 1;       // >= 1: exclusion multiplier on the proxy (1 = proxies may touch)
+    Orientation orientation = Orientation::Fixed;
+    double angle_deg = 0;     // Fixed: the angle; Range: centre of the range
+    double range_deg = 0;     // Range: full width of the range
+};
+
+// The tile, in mm, with its origin at the lower-left corner; toroidal = tileable.
+struct Domain { double width = 0, height = 0; bool toroidal = true; };
+
+// One placed element: centre p in [0, width) x [0, height), its class (index into the
+// class list), the angle of its local x axis (counter-clockwise, radians) and its raw
+// proxy semi-axes (without spacing).
+struct Sample {
+    Vec2 p;
+    int cls = 0;
+    double angle_rad = 0;
+    double a = 0, b = 0;
+};
+
+}  // namespace tessera::sampler

@@ -1,0 +1,68 @@
+// The sampler's output is blue noise: little low-frequency power (white noise has 1) and
+// a large, even nearest-neighbour spacing, for the union and for each class.
+#include <catch2/catch.hpp>
+
+#include "core/rng.hpp"
+#include "sampler/sampler.hpp"
+#include "sampler/spacing.hpp"
+#include "sampler/spectrum.hpp"
+
+using namespace tessera::sampler;
+
+struct Analysis {
+    double lf = 0, nn = 0;
+};
+
+static Analysis analyse(const std::vector<Vec2>& p, const Domain& d) {
+    const Spectrum s = periodogram(p, d.width, d.height, spectrum_half(p.size(), d.width, d.height, 0.6, 200));
+    return {low_frequency_ratio(s), spacing_stats(p, d.width, d.height, true).normalized_mean};
+}
+
+static void check_blue(const std::vector<Sample>& samples, const Domain& d, int classes, double union_lf,
+                       double class_lf) {
+    std::vector<Vec2> all;
+    std::vector<std::vector<Vec2>> per(classes);
+    for (const auto& s : samples) all.push_back(s.p), per[s.cls].push_back(s.p);
+    // The reference: as many uniform random points.
+    tessera::Rng rng(1234);
+    std::vector<Vec2> white(all.size());
+    for (auto& v : white) v = {rng.uniform(0, d.width), rng.uniform(0, d.height)};
+    const Analysis w = analyse(white, d), u = analyse(all, d);
+    INFO("white: lf " << w.lf << " nn " << w.nn << "; union: lf " << u.lf << " nn " << u.nn);
+    CHECK(w.lf > 0.8);
+    CHECK(u.lf < union_lf * w.lf);
+    CHECK(u.nn > 0.7);  // white: 0.5
+    for (int c = 0; c < classes; ++c) {
+        const Analysis a = analyse(per[c], d);
+        INFO("class " << c << " (" << per[c].size() << " points): lf " << a.lf << " nn " << a.nn);
+        CHECK(a.lf < class_lf * w.lf);
+        CHECK(a.nn > 0.62);
+    }
+}
+
+static ClassParams params(double a, double b, double ratio, Orientation o = Orientation::Fixed) {
+    ClassParams c;
+    c.a = a, c.b = b, c.ratio = ratio, c.orientation = o;
+    return c;
+}
+
+TEST_CASE("one class is blue noise", "[sampler][bluenoise]") {
+    const Domain d{90, 90, true};
+    tessera::Rng rng(21);
+    check_blue(sample(d, {params(0.8, 0.8, 1)}, rng), d, 1, 0.15, 0.15);
+}
+
+TEST_CASE("three classes of different sizes and ratios 1:2:3 are blue noise, union and classes",
+          "[sampler][bluenoise]") {
+    const Domain d{120, 120, true};
+    tessera::Rng rng(22);
+    check_blue(sample(d, {params(1.5, 1.5, 1), params(1, 1, 2), params(0.6, 0.6, 3)}, rng), d, 3, 0.25, 0.45);
+}
+
+TEST_CASE("anisotropic classes (fixed and random angles) are blue noise", "[sampler][bluenoise]") {
+    const Domain d{120, 100, true};
+    tessera::Rng rng(23);
+    ClassParams fixed = params(2, 1, 1);
+    fixed.angle_deg = 30;
+    check_blue(sample(d, {fixed, params(1.5, 0.75, 1, Orientation::Random), params(1, 1, 2)}, rng), d, 3, 0.3, 0.55);
+}

@@ -1,0 +1,211 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "sampler/sampler.hpp"
+
+using namespace tessera::sampler;
+using tessera::Rng;
+
+static ClassParams circle(double r, double ratio = 1) {
+    ClassParams c;
+    c.a = c.b = r;
+    c.ratio = ratio;
+    return c;
+}
+
+static ClassParams ellipse(double a, double b, double ratio, Orientation o, double angle = 0, double range = 0) {
+    ClassParams c;
+    c.a = a, c.b = b, c.ratio = ratio, c.orientation = o, c.angle_deg = angle, c.range_deg = range;
+    return c;
+}
+
+static std::vector<int> counts(const std::vector<Sample>& s, std::size_t classes) {
+    std::vector<int> n(classes, 0);
+    for (const auto& x : s) ++n.at(x.cls);
+    return n;
+}
+
+// Every class's share within 5 % (relative) of its requested share.
+static void check_ratios(const std::vector<Sample>& s, const std::vector<ClassParams>& classes) {
+    double total_ratio = 0;
+    for (const auto& c : classes) total_ratio += c.ratio;
+    const auto n = counts(s, classes.size());
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+        const double want = classes[i].ratio / total_ratio, got = static_cast<double>(n[i]) / s.size();
+        INFO("class " << i << ": " << n[i] << " of " << s.size());
+        CHECK(std::abs(got - want) <= 0.05 * want);
+    }
+}
+
+TEST_CASE("one class of circles: a dense, overlap-free, toroidal packing", "[sampler]") {
+    const Domain d{100, 60, true};
+    const std::vector<ClassParams> classes{circle(1)};
+    Rng rng(1);
+    const auto s = sample(d, classes, rng);
+    // Poisson-disk packings with k = 30 reach about 0.55-0.7 area coverage for touching disks.
+    const double coverage = s.size() * M_PI / (d.width * d.height);
+    INFO("coverage " << coverage);
+    CHECK(coverage > 0.5);
+    CHECK(coverage < 0.907);  // hexagonal packing bound
+    CHECK(count_overlapping_pairs(s, d) == 0);
+    for (const auto& x : s) {
+        CHECK(x.p.x >= 0);
+        CHECK(x.p.x < d.width);
+        CHECK(x.p.y >= 0);
+        CHECK(x.p.y < d.height);
+        CHECK(x.a == 1);
+        CHECK(x.cls == 0);
+    }
+}
+
+TEST_CASE("class counts follow the requested ratios within 5 %", "[sampler][ratios]") {
+    SECTION("1:2:3, unequal sizes") {
+        const std::vector<ClassParams> classes{circle(1.5, 1), circle(1, 2), circle(0.6, 3)};
+        Rng rng(2);
+        const auto s = sample({120, 120, true}, classes, rng);
+        CHECK(s.size() > 2000);
+        check_ratios(s, classes);
+    }
+    SECTION("6 anisotropic classes, ratios 1..6, random angles") {
+        std::vector<ClassParams> classes;
+        for (int i = 0; i < 6; ++i) classes.push_back(ellipse(1.2 + 0.2 * i, 0.6, i + 1, Orientation::Random));
+        Rng rng(3);
+        const Domain d{150, 150, true};
+        const auto s = sample(d, classes, rng);
+        CHECK(s.size() > 1500);
+        check_ratios(s, classes);
+        CHECK(count_overlapping_pairs(s, d) == 0);
+    }
+    SECTION("a rare big class among small ones") {
+        const std::vector<ClassParams> classes{circle(3, 1), circle(0.8, 10)};
+        Rng rng(4);
+        const auto s = sample({150, 150, true}, classes, rng);
+        check_ratios(s, classes);
+    }
+}
+
+TEST_CASE("same inputs and seed give the same samples in the same order", "[sampler][determinism]") {
+    const std::vector<ClassParams> classes{ellipse(2, 1, 1, Orientation::Random), circle(1, 2),
+                                           ellipse(1.5, 0.5, 1, Orientation::Range, 30, 40)};
+    const Domain d{60, 40, true};
+    Rng a(99), b(99), c(100);
+    const auto s1 = sample(d, classes, a), s2 = sample(d, classes, b), s3 = sample(d, classes, c);
+    REQUIRE(s1.size() == s2.size());
+    for (std::size_t i = 0; i < s1.size(); ++i) {
+        CHECK(s1[i].p.x == s2[i].p.x);
+        CHECK(s1[i].p.y == s2[i].p.y);
+        CHECK(s1[i].cls == s2[i].cls);
+        CHECK(s1[i].angle_rad == s2[i].angle_rad);
+    }
+    CHECK((s1.size() != s3.size() || s1[1].p.x != s3[1].p.x));
+}
+
+TEST_CASE("orientation: fixed, random, and range", "[sampler][orientation]") {
+    const Domain d{80, 80, true};
+    Rng rng(5);
+    const auto fixed = sample(d, {ellipse(2, 1, 1, Orientation::Fixed, 30)}, rng);
+    for (const auto& s : fixed) CHECK(s.angle_rad == Approx(M_PI / 6));
+    CHECK(count_overlapping_pairs(fixed, d) == 0);
+
+    const auto range = sample(d, {ellipse(2, 1, 1, Orientation::Range, 100, 40)}, rng);
+    double lo = 1e9, hi = -1e9;
+    for (const auto& s : range) lo = std::min(lo, s.angle_rad * 180 / M_PI), hi = std::max(hi, s.angle_rad * 180 / M_PI);
+    CHECK(lo >= 80);
+    CHECK(hi <= 120);
+    CHECK(hi - lo > 38);  // the whole range is used
+    CHECK(count_overlapping_pairs(range, d) == 0);
+
+    const auto random = sample(d, {ellipse(2, 1, 1, Orientation::Random)}, rng);
+    int quadrant[4] = {};
+    for (const auto& s : random) {
+        double deg = s.angle_rad * 180 / M_PI;
+        if (deg < 0) deg += 360;
+        ++quadrant[static_cast<int>(deg / 90) % 4];
+    }
+    const double expected = random.size() / 4.0;
+    for (int q : quadrant) CHECK(std::abs(q - expected) < 4 * std::sqrt(expected));  // 4 sigma
+    CHECK(count_overlapping_pairs(random, d) == 0);
+}
+
+TEST_CASE("toroidal conflicts are checked across every edge and corner", "[sampler][toroidal]") {
+    // Elongated, randomly turned proxies in a tile only a few proxies wide, so many
+    // samples sit at each edge and corner; none may overlap another's wrapped image.
+    const std::vector<ClassParams> classes{ellipse(3, 1, 1, Orientation::Random), circle(1.2, 1),
+                                           ellipse(2, 0.7, 1, Orientation::Fixed, 45)};
+    for (std::uint64_t seed = 0; seed < 8; ++seed) {
+        Rng rng(seed);
+        const Domain d{25, 18, true};
+        const auto s = sample(d, classes, rng);
+        CHECK(count_overlapping_pairs(s, d) == 0);
+        // The tile is tileable: copies shifted by (±W, ±H) never overlap the original.
+        int near_corner = 0;
+        for (const auto& p : s)
+            near_corner += (std::min(p.p.x, d.width - p.p.x) < 3) && (std::min(p.p.y, d.height - p.p.y) < 3);
+        CHECK(near_corner > 0);
+    }
+    // A tile barely larger than the proxy: samples meet their own images.
+    Rng rng(9);
+    const Domain tiny{7, 7, true};
+    const auto s = sample(tiny, {ellipse(3, 1, 1, Orientation::Random)}, rng);
+    CHECK(!s.empty());
+    CHECK(count_overlapping_pairs(s, tiny) == 0);
+}
+
+TEST_CASE("a non-toroidal domain keeps centres inside and ignores the wrap", "[sampler]") {
+    const Domain d{40, 30, false};
+    Rng rng(6);
+    const auto s = sample(d, {circle(1), ellipse(2, 1, 1, Orientation::Random)}, rng);
+    CHECK(count_overlapping_pairs(s, d) == 0);
+    for (const auto& x : s) {
+        CHECK(x.p.x >= 0);
+        CHECK(x.p.x < d.width);
+        CHECK(x.p.y >= 0);
+        CHECK(x.p.y < d.height);
+    }
+    // Without the wrap, samples at opposite edges may overlap each other's images.
+    Domain wrapped = d;
+    wrapped.toroidal = true;
+    CHECK(count_overlapping_pairs(s, wrapped) > 0);
+}
+
+TEST_CASE("spacing keeps proxies apart by the factor", "[sampler]") {
+    ClassParams c = circle(1);
+    c.spacing = 1.5;
+    const Domain d{50, 50, true};
+    Rng rng(7);
+    const auto s = sample(d, {c}, rng);
+    double min_gap = 1e9;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t j = i + 1; j < s.size(); ++j) {
+            double dx = std::abs(s[i].p.x - s[j].p.x), dy = std::abs(s[i].p.y - s[j].p.y);
+            dx = std::min(dx, d.width - dx), dy = std::min(dy, d.height - dy);
+            min_gap = std::min(min_gap, std::hypot(dx, dy));
+        }
+    CHECK(min_gap >= 3.0 - 1e-9);  // 1.5 * (1 + 1)
+    CHECK(min_gap < 3.3);
+}
+
+TEST_CASE("bad parameters throw tessera::Error", "[sampler]") {
+    Rng rng(8);
+    CHECK_THROWS_AS(sample({10, 10, true}, {}, rng), tessera::Error);
+    CHECK_THROWS_AS(sample({0, 10, true}, {circle(1)}, rng), tessera::Error);
+    CHECK_THROWS_AS(sample({10, 10, true}, {circle(-1)}, rng), tessera::Error);
+    CHECK_THROWS_AS(sample({10, 10, true}, {circle(1, 0)}, rng), tessera::Error);
+    ClassParams tight = circle(1);
+    tight.spacing = 0.5;
+    CHECK_THROWS_AS(sample({10, 10, true}, {tight}, rng), tessera::Error);
+    CHECK_THROWS_AS(sample({1e6, 1e6, true}, {circle(0.01)}, rng), tessera::Error);
+}
+
+TEST_CASE("progress is reported, ending with the final count", "[sampler]") {
+    Options o;
+    std::vector<std::size_t> seen;
+    o.progress = [&](std::size_t n) { seen.push_back(n); };
+    Rng rng(10);
+    const auto s = sample({200, 200, true}, {circle(1)}, rng, o);
+    REQUIRE(seen.size() >= 2);
+    CHECK(seen.back() == s.size());
+    CHECK(seen.front() == 4096);
+}

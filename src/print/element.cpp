@@ -6,6 +6,7 @@
 #include <fstream>
 #include <librsvg/rsvg.h>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "core/error.hpp"
@@ -57,7 +58,8 @@ bool positive_finite(double v) { return std::isfinite(v) && v > 0; }
 
 }  // namespace
 
-ElementRenderer::ElementRenderer(const Element& e) : source_(e.source), handle_(open_handle(*e.svg, e.source)) {}
+ElementRenderer::ElementRenderer(const Element& e)
+    : source_(e.source), handle_(e.svg ? open_handle(*e.svg, e.source) : throw std::invalid_argument("element not loaded")) {}
 
 ElementRenderer::~ElementRenderer() {
     if (handle_) g_object_unref(handle_);

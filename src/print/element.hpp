@@ -31,7 +31,7 @@ BoxSize element_box(const Element& e, double size);
 // threads, so each drawing job opens its own.
 class ElementRenderer {
 public:
-    explicit ElementRenderer(const Element& e);
+    explicit ElementRenderer(const Element& e);  // std::invalid_argument if e was never loaded
     ~ElementRenderer();
     ElementRenderer(const ElementRenderer&) = delete;
     ElementRenderer& operator=(const ElementRenderer&) = delete;

@@ -74,6 +74,27 @@ TEST_CASE("an element that paints nothing has no proxy", "[print][element]") {
     test::TempDir dir;
     const Element e = test::element_from(dir, "blank.svg", test::svg_doc("<rect width='10' height='10' fill='none'/>"));
     CHECK_THROWS_AS(fit_proxy(e, 10, ProxyKind::Auto), Error);
+    // A <use> cycle draws nothing rather than recursing forever.
+    const Element cycle = test::element_from(dir, "cycle.svg",
+        test::svg_doc("<g id='a'><use xlink:href='#b'/></g><g id='b'><use xlink:href='#a'/></g>"));
+    CHECK_THROWS_AS(fit_proxy(cycle, 10, ProxyKind::Auto), Error);
+}
+
+TEST_CASE("resource bombs are refused by librsvg's limits", "[print][element]") {
+    test::TempDir dir;
+    // 10^7 <use> references, beyond librsvg's 500,000; and nesting beyond libxml2's 256.
+    std::string bomb = "<defs><rect id='l0' width='1' height='1'/>";
+    for (int i = 1; i <= 7; ++i) {
+        bomb += "<g id='l" + std::to_string(i) + "'>";
+        for (int k = 0; k < 10; ++k) bomb += "<use xlink:href='#l" + std::to_string(i - 1) + "'/>";
+        bomb += "</g>";
+    }
+    check_rejected(dir, "bomb.svg", test::svg_doc(bomb + "</defs><use xlink:href='#l7'/>"));
+    std::string deep;
+    for (int i = 0; i < 300; ++i) deep += "<g>";
+    deep += kDisc;
+    for (int i = 0; i < 300; ++i) deep += "</g>";
+    check_rejected(dir, "deep.svg", test::svg_doc(deep));
 }
 
 TEST_CASE("elements never load files they reference", "[print][element]") {

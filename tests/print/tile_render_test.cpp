@@ -180,6 +180,11 @@ TEST_CASE("the PDF tile is valid and rasterises like the PNG tile", "[print][til
     cv::Mat diff;
     cv::absdiff(g, p, diff);
     CHECK(cv::mean(diff.reshape(1))[0] < 4);
+    // The page is the tile, and the PDF is as seamless as the PNG.
+    CHECK(test::run("pdfinfo '" + pdf + "'").out.find(" 144 x 108 pts") != std::string::npos);
+    double interior = 0;
+    for (int x = 0; x + 1 < g.cols; ++x) interior += column_step(g, x, x + 1);
+    CHECK(column_step(g, g.cols - 1, 0) < 3 * interior / (g.cols - 1));
     // The elements stay vector: no image XObjects in the PDF.
     const test::RunResult images = test::run("pdfimages -list '" + pdf + "' | tail -n +3 | wc -l");
     CHECK(std::stoi(images.out) == 0);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <thread>
 #include <tiffio.h>
 
 #include "core/error.hpp"
@@ -223,6 +224,21 @@ TEST_CASE("the same tile written twice is byte-identical in every format", "[pri
         CHECK(a == test::read_file(dir.path / (std::string("b") + ext)));
     }
     CHECK(test::list_files(dir.path).size() == 8);  // no temporaries left
+}
+
+TEST_CASE("tiles written from several threads at once are the same as written alone", "[print][tile]") {
+    // librsvg handles are not thread-safe: each write_tile opens its own from shared bytes.
+    test::TempDir dir;
+    const std::vector<TileFormat> all = {TileFormat::Pdf, TileFormat::Svg, TileFormat::Png};
+    const auto classes = garden();
+    write_tile(kSpec, classes, crossing(), dir.path / "alone", all);
+    std::vector<std::thread> threads;
+    for (int i = 0; i < 3; ++i)
+        threads.emplace_back([&, i] { write_tile(kSpec, classes, crossing(), dir.path / ("t" + std::to_string(i)), all); });
+    for (auto& t : threads) t.join();
+    for (int i = 0; i < 3; ++i)
+        for (const char* ext : {".pdf", ".svg", ".png"})
+            CHECK(test::read_file(dir.path / ("t" + std::to_string(i) + ext)) == test::read_file(dir.path / (std::string("alone") + ext)));
 }
 
 TEST_CASE("the TIFF tile records its resolution and matches the PNG tile", "[print][tile]") {

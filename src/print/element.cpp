@@ -50,7 +50,7 @@ std::string read_bytes(const fs::path& path) {
     std::ifstream f(path, std::ios::binary);
     std::ostringstream s;
     s << f.rdbuf();
-    if (!f) fail(path, "read failed");
+    if (!f) fail(path, "cannot be read");
     return s.str();
 }
 

@@ -34,8 +34,8 @@ void check_raster_size(const TileSpec& spec) {
     const RasterSize s = raster_size(spec);
     if (!(spec.dpi > 0) || s.width > kMaxRasterSide || s.height > kMaxRasterSide ||
         double(s.width) * double(s.height) > kMaxRasterPixels)
-        throw Error("tile raster of " + std::to_string(spec.width_mm / 25.4 * spec.dpi) + " x " +
-                    std::to_string(spec.height_mm / 25.4 * spec.dpi) + " px is too large (at most " +
+        throw Error("tile raster of " + std::to_string(std::llround(spec.width_mm / 25.4 * spec.dpi)) + " x " +
+                    std::to_string(std::llround(spec.height_mm / 25.4 * spec.dpi)) + " px is too large (at most " +
                     std::to_string(kMaxRasterSide) + " px a side and 2e9 px in all)");
 }
 

@@ -1,0 +1,63 @@
+// Magic Sheet timing and quality on the shared test images (thesis Tables 5.2-5.4 sizes):
+// 512x512 grey, 600x375 colour, 200x200 binary; encoding alone and with optimisation.
+// Usage: bench_evcs_bench [SHARED_DIR] [THREADS]
+#include <cstdio>
+#include <cstdlib>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "evcs/magic_sheet.hpp"
+
+using namespace tessera::evcs;
+
+static std::string shared = TESSERA_SOURCE_DIR "/../shared";
+
+static cv::Mat load(const std::string& name, SheetMode mode, cv::Size size) {
+    cv::Mat m = cv::imread(shared + "/images/" + name, mode == SheetMode::color ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);
+    if (m.empty()) {
+        std::fprintf(stderr, "cannot read %s\n", name.c_str());
+        std::exit(1);
+    }
+    if (mode == SheetMode::color) cv::cvtColor(m, m, cv::COLOR_BGR2RGB);
+    cv::resize(m, m, size, 0, 0, cv::INTER_AREA);
+    cv::Mat f;
+    m.convertTo(f, mode == SheetMode::color ? CV_32FC3 : CV_32FC1, 1.0 / 255);
+    return f;
+}
+
+static void run(const char* title, SheetMode mode, cv::Size size, const char* common, const char* c1, const char* c2,
+                const char* s1, const char* s2, int threads) {
+    MagicSheetInputs in;
+    in.mode = mode;
+    in.common = load(common, mode, size);
+    in.covers = {load(c1, mode, size), load(c2, mode, size)};
+    in.secrets = {load(s1, mode, size), load(s2, mode, size)};
+    OptimiseOptions opt;
+    opt.threads = threads;
+    tessera::Rng rng(1);
+    // Encoding alone, best of 3 (it is short), then once with optimisation.
+    double encode = 1e9;
+    for (int r = 0; r < 3; ++r) encode = std::min(encode, make_magic_sheets(in, false, opt, rng).report.encode_seconds);
+    const MagicSheetSet set = make_magic_sheets(in, true, opt, rng);
+    const MagicSheetReport& rep = set.report;
+    std::printf("%s %dx%d: encode %.3f s, optimise %.3f s (total %.3f s), optimising/encoding = %.1fx\n", title,
+                size.width, size.height, encode, rep.optimise_seconds, rep.encode_seconds + rep.optimise_seconds,
+                (rep.encode_seconds + rep.optimise_seconds) / encode);
+    const char* names[] = {"Sc", "S1", "S2"};
+    for (std::size_t k = 0; k < rep.unoptimised.size(); ++k)
+        std::printf("  %s MSSIM %.3f -> %.3f (%+.3f)  PSNR %.2f -> %.2f dB\n", names[k], rep.unoptimised[k].mssim,
+                    rep.optimised[k].mssim, rep.optimised[k].mssim - rep.unoptimised[k].mssim, rep.unoptimised[k].psnr_db,
+                    rep.optimised[k].psnr_db);
+    std::printf("  leakage %.4f -> %.4f bits/block; stack/secret correlation %.3f %.3f\n", rep.leakage_unoptimised,
+                rep.leakage_optimised, rep.stack_secret_correlation[0], rep.stack_secret_correlation[1]);
+}
+
+int main(int argc, char** argv) {
+    if (argc > 1) shared = argv[1];
+    const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
+    run("grey", SheetMode::gray, {512, 512}, "camera.png", "moon.png", "astronaut.png", "text.png", "horse.png", threads);
+    run("colour", SheetMode::color, {600, 375}, "coffee.png", "chelsea.png", "astronaut.png", "horse.png", "text.png",
+        threads);
+    run("binary", SheetMode::binary, {200, 200}, "text.png", "page.png", "horse.png", "camera.png", "astronaut.png", threads);
+}

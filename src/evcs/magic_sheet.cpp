@@ -1,0 +1,200 @@
+#include "evcs/magic_sheet.hpp"
+
+#include <chrono>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "evcs/halftone.hpp"
+#include "evcs/leakage.hpp"
+#include "evcs/quality.hpp"
+
+namespace tessera::evcs {
+
+SheetMode parse_sheet_mode(const std::string& text) {
+    if (text == "binary") return SheetMode::binary;
+    if (text == "gray") return SheetMode::gray;
+    if (text == "color") return SheetMode::color;
+    throw std::invalid_argument("mode must be binary, gray or color");
+}
+
+const char* to_string(SheetMode mode) {
+    switch (mode) {
+        case SheetMode::binary: return "binary";
+        case SheetMode::gray: return "gray";
+        case SheetMode::color: return "color";
+    }
+    return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// One plane of every input image: its tone and its dots.
+struct Plane {
+    cv::Mat1f tone;
+    cv::Mat1b bits;
+};
+
+Plane make_plane(const cv::Mat1f& tone, SheetMode mode) {
+    Plane p{tone, {}};
+    if (mode == SheetMode::binary) {
+        p.bits = tone >= 0.5f;
+        p.bits /= 255;
+        p.tone = sheet_tone(p.bits);
+    } else {
+        p.bits = halftone_ostromoukhov(tone);
+    }
+    return p;
+}
+
+std::vector<cv::Mat1f> planes_of(const cv::Mat& image, SheetMode mode) {
+    std::vector<cv::Mat1f> planes;
+    if (mode == SheetMode::color) {
+        std::vector<cv::Mat> rgb;
+        cv::split(image, rgb);  // R, G, B: the light the C, M, Y inks take away
+        for (const cv::Mat& c : rgb) planes.push_back(c);
+    } else {
+        planes.push_back(image);
+    }
+    return planes;
+}
+
+// Luma as OpenCV's RGB -> grey (the thesis compares colour results in grey).
+cv::Mat1f luma(const std::vector<cv::Mat1f>& rgb) {
+    if (rgb.size() == 1) return rgb[0];
+    return 0.299f * rgb[0] + 0.587f * rgb[1] + 0.114f * rgb[2];
+}
+
+cv::Mat1f sheet_luma(const SheetPlanes& sheet) {
+    std::vector<cv::Mat1f> tones;
+    for (const cv::Mat1b& p : sheet) tones.push_back(sheet_tone(p));
+    return luma(tones);
+}
+
+double correlation(const cv::Mat1f& a, const cv::Mat1f& b) {
+    cv::Scalar ma, sa, mb, sb;
+    cv::meanStdDev(a, ma, sa);
+    cv::meanStdDev(b, mb, sb);
+    if (sa[0] == 0 || sb[0] == 0) return 0;
+    cv::Mat1f da = a - ma[0], db = b - mb[0];
+    return da.dot(db) / (static_cast<double>(a.total()) * sa[0] * sb[0]);
+}
+
+void check_inputs(const MagicSheetInputs& in) {
+    if (in.covers.empty() || in.covers.size() != in.secrets.size())
+        throw std::invalid_argument("a magic sheet needs at least one share and one secret per share");
+    const int type = in.mode == SheetMode::color ? CV_32FC3 : CV_32FC1;
+    for (const auto* set : {&in.covers, &in.secrets})
+        for (const cv::Mat& m : *set)
+            if (m.size() != in.common.size() || m.type() != type || in.common.type() != type)
+                throw std::invalid_argument("magic sheet images must all have one size and type");
+}
+
+std::vector<SheetPlanes> expand(const std::vector<BlockShares>& channels) {
+    std::vector<SheetPlanes> sheets(1 + channels[0].shares.size());
+    for (const BlockShares& ch : channels) {
+        sheets[0].push_back(expand_blocks(ch.common));
+        for (std::size_t i = 0; i < ch.shares.size(); ++i) sheets[i + 1].push_back(expand_blocks(ch.shares[i]));
+    }
+    return sheets;
+}
+
+std::vector<SheetFigures> figures(const std::vector<SheetPlanes>& sheets, const std::vector<cv::Mat1f>& cover_luma) {
+    std::vector<SheetFigures> out;
+    for (std::size_t k = 0; k < sheets.size(); ++k) {
+        const Quality q = sheet_quality(sheet_luma(sheets[k]), cover_luma[k]);
+        out.push_back({q.mssim, q.psnr_db});
+    }
+    return out;
+}
+
+double leakage(const std::vector<BinaryInputs>& bits, const std::vector<BlockShares>& channels) {
+    double worst = 0;
+    for (std::size_t c = 0; c < bits.size(); ++c) worst = std::max(worst, leakage_bits(bits[c], channels[c]));
+    return worst;
+}
+
+}  // namespace
+
+MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const OptimiseOptions& options,
+                                const Rng& rng) {
+    check_inputs(in);
+    const std::size_t n = in.covers.size();
+    std::vector<const cv::Mat*> sheet_covers = {&in.common};
+    for (const cv::Mat& c : in.covers) sheet_covers.push_back(&c);
+
+    const Clock::time_point t0 = Clock::now();
+    // Per channel: tones and dots of every sheet's cover (common first) and of the secrets.
+    std::vector<std::vector<cv::Mat1f>> channel_tones;
+    std::vector<BinaryInputs> bits;
+    std::vector<std::vector<cv::Mat1f>> cover_planes;  // per sheet, per channel
+    for (const cv::Mat* c : sheet_covers) cover_planes.push_back(planes_of(*c, in.mode));
+    std::vector<std::vector<cv::Mat1f>> secret_planes;
+    for (const cv::Mat& s : in.secrets) secret_planes.push_back(planes_of(s, in.mode));
+    const std::size_t channels = cover_planes[0].size();
+    std::vector<BlockShares> encoded;
+    for (std::size_t ch = 0; ch < channels; ++ch) {
+        BinaryInputs b;
+        std::vector<cv::Mat1f> tones;
+        for (std::size_t k = 0; k <= n; ++k) {
+            const Plane p = make_plane(cover_planes[k][ch], in.mode);
+            (k == 0 ? b.common : b.covers.emplace_back()) = p.bits;
+            tones.push_back(p.tone);
+        }
+        for (std::size_t i = 0; i < n; ++i) b.secrets.push_back(make_plane(secret_planes[i][ch], in.mode).bits);
+        Rng channel_rng = rng.derive(ch);
+        encoded.push_back(encode_evcs(b, channel_rng));
+        bits.push_back(std::move(b));
+        channel_tones.push_back(std::move(tones));
+    }
+    MagicSheetSet set;
+    set.report.encode_seconds = seconds_since(t0);
+
+    std::vector<cv::Mat1f> cover_luma;
+    for (std::size_t k = 0; k <= n; ++k) {
+        std::vector<cv::Mat1f> planes;
+        for (std::size_t ch = 0; ch < channels; ++ch) planes.push_back(channel_tones[ch][k]);
+        cover_luma.push_back(luma(planes));
+    }
+    set.sheets = expand(encoded);
+    set.report.unoptimised = figures(set.sheets, cover_luma);
+    set.report.leakage_unoptimised = leakage(bits, encoded);
+
+    if (optimise) {
+        const Clock::time_point t1 = Clock::now();
+        for (std::size_t ch = 0; ch < channels; ++ch)
+            optimise_shares(bits[ch], channel_tones[ch], encoded[ch], options, rng.derive(100 + ch));
+        set.report.optimise_seconds = seconds_since(t1);
+        set.sheets = expand(encoded);
+        set.report.optimised = figures(set.sheets, cover_luma);
+        set.report.leakage_optimised = leakage(bits, encoded);
+    }
+
+    for (std::size_t i = 0; i < n; ++i) {
+        SheetPlanes stack;
+        for (std::size_t ch = 0; ch < channels; ++ch) stack.push_back(stack_sheets(set.sheets[0][ch], set.sheets[i + 1][ch]));
+        std::vector<cv::Mat1f> secret_tones;
+        for (const cv::Mat1f& p : secret_planes[i]) secret_tones.push_back(p);
+        set.report.stack_secret_correlation.push_back(
+            correlation(blur_sheet(sheet_luma(stack)), upscale_cover(luma(secret_tones))));
+        set.stacks.push_back(std::move(stack));
+    }
+    return set;
+}
+
+cv::Mat preview_image(const SheetPlanes& sheet) {
+    std::vector<cv::Mat> bgr;
+    if (sheet.size() == 1) {
+        bgr.assign(3, sheet[0] * 255);
+    } else {
+        // No cyan ink leaves red light, and so on; OpenCV stores blue first.
+        bgr = {sheet[2] * 255, sheet[1] * 255, sheet[0] * 255};
+    }
+    cv::Mat out;
+    cv::merge(bgr, out);
+    return out;
+}
+
+}  // namespace tessera::evcs

@@ -1,0 +1,58 @@
+// A Magic Sheet set (thesis ch. 5): one common sheet and N share sheets; stacking the common
+// sheet on share i shows secret i. Binary, grey (halftoned) and colour inputs (C, M, Y planes
+// halftoned and encoded separately, §5.3.4), optional optimisation, and the quality figures
+// of thesis Tables 5.2 / 5.3.
+#pragma once
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "evcs/optimise.hpp"
+
+namespace tessera::evcs {
+
+enum class SheetMode { binary, gray, color };
+SheetMode parse_sheet_mode(const std::string& text);  // throws std::invalid_argument
+const char* to_string(SheetMode mode);
+
+// Images in [0, 1], CV_32FC1 (binary, gray) or CV_32FC3 RGB (color), all of one size.
+struct MagicSheetInputs {
+    SheetMode mode = SheetMode::gray;
+    cv::Mat common;
+    std::vector<cv::Mat> covers;
+    std::vector<cv::Mat> secrets;
+};
+
+struct SheetFigures {
+    double mssim = 0, psnr_db = 0;
+};
+
+struct MagicSheetReport {
+    std::vector<SheetFigures> unoptimised;  // per sheet, common first
+    std::vector<SheetFigures> optimised;    // empty when not optimised
+    double leakage_unoptimised = 0;         // bits per block, leakage.hpp
+    double leakage_optimised = 0;
+    std::vector<double> stack_secret_correlation;  // per stack: blurred stack vs its secret
+    double encode_seconds = 0, optimise_seconds = 0;
+};
+
+// A sheet is one plane (K: binary, gray) or three (C, M, Y: color) of 2W x 2H subpixels,
+// CV_8U with 1 = white (no ink), 0 = ink.
+using SheetPlanes = std::vector<cv::Mat1b>;
+
+struct MagicSheetSet {
+    std::vector<SheetPlanes> sheets;  // common first, then share 1..N
+    std::vector<SheetPlanes> stacks;  // stack i = common sheet on share i+1
+    MagicSheetReport report;
+};
+
+// Throws std::invalid_argument on images of different sizes or counts.
+MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const OptimiseOptions& options,
+                                const Rng& rng);
+
+// A sheet as an sRGB preview image (CV_8UC3, BGR order for cv::imwrite): ink is black
+// (K), or the cyan, magenta, yellow primaries.
+cv::Mat preview_image(const SheetPlanes& sheet);
+
+}  // namespace tessera::evcs

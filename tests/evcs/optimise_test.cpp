@@ -1,0 +1,84 @@
+#include <catch2/catch.hpp>
+
+#include "evcs/halftone.hpp"
+#include "evcs/leakage.hpp"
+#include "evcs/optimise.hpp"
+#include "evcs/quality.hpp"
+#include "test_images.hpp"
+
+using namespace tessera::evcs;
+
+namespace {
+
+struct GreySet {
+    BinaryInputs bits;
+    std::vector<cv::Mat1f> covers;  // common first
+};
+
+GreySet grey_set(cv::Size size) {
+    const MagicSheetInputs in = test::small_set(SheetMode::gray, size);
+    GreySet g;
+    g.covers = {in.common, in.covers[0], in.covers[1]};
+    g.bits.common = halftone_ostromoukhov(in.common);
+    for (const cv::Mat& c : in.covers) g.bits.covers.push_back(halftone_ostromoukhov(c));
+    for (const cv::Mat& s : in.secrets) g.bits.secrets.push_back(halftone_ostromoukhov(s));
+    return g;
+}
+
+// cv::Mat copies share pixels; the tests need independent copies.
+BlockShares deep_copy(const BlockShares& b) {
+    BlockShares c{b.common.clone(), {}};
+    for (const cv::Mat1b& s : b.shares) c.shares.push_back(s.clone());
+    return c;
+}
+
+double sheet_mssim(const cv::Mat1b& patterns, const cv::Mat1f& cover) {
+    return sheet_quality(sheet_tone(expand_blocks(patterns)), cover).mssim;
+}
+
+}  // namespace
+
+TEST_CASE("optimised shares still obey the table, look more like their covers, and do not leak") {
+    const GreySet g = grey_set({96, 80});
+    tessera::Rng rng(3);
+    BlockShares shares = encode_evcs(g.bits, rng);
+    const BlockShares before = deep_copy(shares);
+    optimise_shares(g.bits, g.covers, shares, OptimiseOptions{}, tessera::Rng(4));
+    CHECK(obeys_lut(g.bits, shares));
+    // Thesis Table 5.2: grey sets gain at most 0.05 MSSIM; require at least that on every sheet.
+    CHECK(sheet_mssim(shares.common, g.covers[0]) > sheet_mssim(before.common, g.covers[0]) + 0.05);
+    for (int i = 0; i < 2; ++i)
+        CHECK(sheet_mssim(shares.shares[i], g.covers[i + 1]) > sheet_mssim(before.shares[i], g.covers[i + 1]) + 0.05);
+    CHECK(leakage_bits(g.bits, shares) < 0.01);
+}
+
+TEST_CASE("the leakage term keeps annealing with coherence from revealing the secrets") {
+    const GreySet g = grey_set({64, 64});
+    OptimiseOptions opt;
+    opt.sweeps = 4;
+    opt.start_temperature = 0.05;
+    opt.coherence_weight = 0.05;
+    tessera::Rng rng(5);
+    const BlockShares start = encode_evcs(g.bits, rng);
+    BlockShares guarded = deep_copy(start), unguarded = deep_copy(start);
+    optimise_shares(g.bits, g.covers, guarded, opt, tessera::Rng(6));
+    opt.leakage_weight = 0;
+    optimise_shares(g.bits, g.covers, unguarded, opt, tessera::Rng(6));
+    CHECK(leakage_bits(g.bits, guarded) < 0.01);
+    CHECK(leakage_bits(g.bits, unguarded) > leakage_bits(g.bits, guarded));
+}
+
+TEST_CASE("optimisation does not depend on the thread count") {
+    const GreySet g = grey_set({40, 72});
+    tessera::Rng rng(8);
+    const BlockShares start = encode_evcs(g.bits, rng);
+    BlockShares one = deep_copy(start), two = deep_copy(start);
+    OptimiseOptions opt;
+    opt.start_temperature = 0.02;
+    opt.threads = 1;
+    optimise_shares(g.bits, g.covers, one, opt, tessera::Rng(9));
+    opt.threads = 2;
+    optimise_shares(g.bits, g.covers, two, opt, tessera::Rng(9));
+    CHECK(cv::countNonZero(one.common != two.common) == 0);
+    CHECK(cv::countNonZero(one.shares[1] != two.shares[1]) == 0);
+}

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "cli/options.hpp"
-#include "core/error.hpp"
+#include "job/job.hpp"
 
 namespace tessera::cli {
 
@@ -17,7 +17,12 @@ int run_command(const Args& args) {
     pos.add("job", 1);
     po::variables_map vm;
     if (!parse_options(args, "tessera run JOB.toml [--out DIR] [--jobs N] [--quiet]", desc, pos, vm)) return 0;
-    throw Error("job files are not supported yet", {job_file});
+    job::RunOptions options;
+    if (vm.count("out")) options.out_dir = out_dir;
+    options.threads = jobs;
+    options.quiet = vm.count("quiet") > 0;
+    job::run_job(job::parse_job(job_file, options));
+    return 0;
 }
 
 }  // namespace tessera::cli

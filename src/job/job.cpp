@@ -1,0 +1,76 @@
+#include "job/job.hpp"
+
+#include <set>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace tessera::job {
+
+namespace {
+
+// A name becomes part of output file names: keep it a plain stem, no paths or surprises.
+bool plain_stem(const std::string& s) {
+    if (s.empty() || s.size() > 100 || s[0] == '.' || s[0] == '-') return false;
+    for (const char c : s)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
+    return true;
+}
+
+std::string section_name(TableReader& t, std::set<std::string>& names) {
+    const auto name = t.string("name");
+    t.require(name.has_value(), "name", "is required");
+    t.require(plain_stem(*name), "name",
+              "'" + *name + "' is not a plain file-name stem (letters, digits, '-', '_', '.'; no leading '.' or '-')");
+    t.require(names.insert(*name).second, "name", "'" + *name + "' is used by another section");
+    return *name;
+}
+
+toml::table parse_toml(const fs::path& file) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw Error("no such job file", {file.string()});
+    try {
+        return toml::parse_file(file.string());
+    } catch (const toml::parse_error& e) {
+        throw Error(std::string(e.description()), position(file, e.source()));
+    }
+}
+
+}  // namespace
+
+Job parse_job(const fs::path& file, const RunOptions& options) {
+    Job job;
+    job.file = file;
+    const toml::table root = parse_toml(file);
+    TableReader top(root, file, "job");
+    const auto version = top.integer("version");
+    top.require(version.has_value(), "version", "is required (version = 1)");
+    top.require(*version == 1, "version", "= " + std::to_string(*version) + " is not supported (this Tessera reads version 1)");
+    const auto output_dir = top.string("output_dir").value_or("out");
+    top.require(!output_dir.empty(), "output_dir", "is empty");
+    const auto seed = top.integer("seed").value_or(1);
+    top.require(seed >= 0, "seed", "must be a non-negative integer");
+    for (const char* later : {"coloring", "magic_sheet"})
+        top.require(!top.has(later), later, std::string("sections ([[") + later + "]]) are not supported yet");
+
+    std::set<std::string> names;
+    for (auto& t : top.tables("tile")) {
+        const std::string name = section_name(t, names);
+        job.tiles.push_back(parse_tile(t, name));
+    }
+    top.finish();
+    if (job.tiles.empty()) throw Error("job has no sections: add a [[tile]]", {file.string()});
+
+    job.context.output_dir = options.out_dir ? *options.out_dir : file.parent_path() / output_dir;
+    job.context.seed = static_cast<std::uint64_t>(seed);
+    job.context.threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+    job.context.progress = !options.quiet && ::isatty(STDERR_FILENO);
+    return job;
+}
+
+void run_job(const Job& job) {
+    for (const auto& tile : job.tiles) run_tile(tile, job.context);
+}
+
+}  // namespace tessera::job

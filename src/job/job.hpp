@@ -1,0 +1,31 @@
+// A job file: top-level schema (version, output_dir, seed) and its sections, validated whole
+// before anything is written, then run section by section.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "job/tile_section.hpp"
+
+namespace tessera::job {
+
+struct RunOptions {
+    std::optional<std::filesystem::path> out_dir;  // --out overrides the job's output_dir
+    unsigned threads = 0;                          // 0: all cores
+    bool quiet = false;
+};
+
+struct Job {
+    std::filesystem::path file;
+    Context context;
+    std::vector<TileJob> tiles;
+};
+
+// Parses and validates everything (including every input file the job names); throws
+// tessera::Error with the position of the first problem. Writes nothing.
+Job parse_job(const std::filesystem::path& file, const RunOptions& options);
+void run_job(const Job& job);
+
+}  // namespace tessera::job

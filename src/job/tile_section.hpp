@@ -1,0 +1,28 @@
+// [[tile]] sections: a seamless repeat tile of SVG elements laid out by the multi-class
+// anisotropic blue-noise sampler.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "job/context.hpp"
+#include "job/toml_reader.hpp"
+#include "print/tile_render.hpp"
+#include "sampler/sampler.hpp"
+
+namespace tessera::job {
+
+struct TileJob {
+    std::string name;
+    print::TileSpec spec;
+    std::vector<print::TileFormat> formats;
+    std::vector<print::TileClass> classes;
+    std::vector<sampler::ClassParams> params;  // one per class, same order
+    bool export_samples = false;
+};
+
+// Reads and validates one [[tile]] table (elements are loaded and their proxies fitted here,
+// so an unreadable SVG fails before anything is written).
+TileJob parse_tile(TableReader& table, const std::string& name);
+void run_tile(const TileJob& tile, const Context& context);
+
+}  // namespace tessera::job

@@ -1,0 +1,153 @@
+#include "job/toml_reader.hpp"
+
+#include <cmath>
+
+namespace fs = std::filesystem;
+
+namespace tessera::job {
+
+SourcePos position(const fs::path& file, const toml::source_region& region) {
+    return {file.string(), static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
+}
+
+TableReader::TableReader(const toml::table& table, fs::path file, std::string path)
+    : table_(&table), file_(std::move(file)), path_(std::move(path)) {}
+
+SourcePos TableReader::pos() const { return position(file_, table_->source()); }
+
+SourcePos TableReader::pos(const std::string& key) const {
+    const toml::node* n = table_->get(key);
+    return n ? position(file_, n->source()) : pos();
+}
+
+bool TableReader::has(const std::string& key) const { return table_->contains(key); }
+
+const toml::node* TableReader::get(const std::string& key) {
+    used_.insert(key);
+    return table_->get(key);
+}
+
+void TableReader::type_error(const std::string& key, const char* expected) const {
+    throw Error(path_ + ": '" + key + "' must be " + expected, pos(key));
+}
+
+void TableReader::require(bool ok, const std::string& key, const std::string& what) const {
+    if (!ok) throw Error(path_ + ": '" + key + "' " + what, pos(key));
+}
+
+std::optional<std::string> TableReader::string(const std::string& key) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) type_error(key, "a string");
+    return n->value<std::string>();
+}
+
+std::optional<double> TableReader::number(const std::string& key) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_number()) type_error(key, "a number");
+    const double v = *n->value<double>();
+    if (!std::isfinite(v)) type_error(key, "a finite number");
+    return v;
+}
+
+std::optional<std::int64_t> TableReader::integer(const std::string& key) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_integer()) type_error(key, "an integer");
+    return n->value<std::int64_t>();
+}
+
+std::optional<bool> TableReader::boolean(const std::string& key) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_boolean()) type_error(key, "true or false");
+    return n->value<bool>();
+}
+
+std::optional<std::vector<double>> TableReader::numbers(const std::string& key, std::size_t count) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    const std::string expected = "an array of " + std::to_string(count) + " numbers";
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != count) type_error(key, expected.c_str());
+    std::vector<double> out;
+    for (const auto& e : *a) {
+        if (!e.is_number()) throw Error(path_ + ": '" + key + "' must be " + expected, position(file_, e.source()));
+        out.push_back(*e.value<double>());
+        if (!std::isfinite(out.back())) throw Error(path_ + ": '" + key + "' must be finite", position(file_, e.source()));
+    }
+    return out;
+}
+
+std::optional<std::vector<std::string>> TableReader::strings(const std::string& key) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    const toml::array* a = n->as_array();
+    if (!a) type_error(key, "an array of strings");
+    std::vector<std::string> out;
+    for (const auto& e : *a) {
+        if (!e.is_string()) throw Error(path_ + ": '" + key + "' must be an array of strings", position(file_, e.source()));
+        out.push_back(*e.value<std::string>());
+    }
+    return out;
+}
+
+std::optional<std::string> TableReader::choice(const std::string& key, const std::vector<std::string>& choices) {
+    auto v = string(key);
+    if (!v) return v;
+    for (const auto& c : choices)
+        if (*v == c) return v;
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + ("'" + c + "'");
+    throw Error(path_ + ": '" + key + "' is '" + *v + "', expected one of " + list, pos(key));
+}
+
+std::optional<Rgb> TableReader::colour(const std::string& key) {
+    auto v = string(key);
+    if (!v) return std::nullopt;
+    Rgb c;
+    if (!parse_hex(*v, c)) throw Error(path_ + ": '" + key + "' is '" + *v + "', not a colour of the form #RRGGBB", pos(key));
+    return c;
+}
+
+std::optional<fs::path> TableReader::input_file(const std::string& key) {
+    auto v = string(key);
+    if (!v) return std::nullopt;
+    require(!v->empty(), key, "is empty");
+    const fs::path p = fs::path(*v).is_absolute() ? fs::path(*v) : file_.parent_path() / *v;
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) throw Error(path_ + ": '" + key + "': no such file: " + p.string(), pos(key));
+    return p;
+}
+
+std::vector<TableReader> TableReader::tables(const std::string& key) {
+    const toml::node* n = get(key);
+    std::vector<TableReader> out;
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) type_error(key, "an array of tables ([[...]])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const toml::table* t = (*a)[i].as_table();
+        if (!t) throw Error(path_ + ": '" + key + "' must be an array of tables", position(file_, (*a)[i].source()));
+        out.emplace_back(*t, file_, path_ + " " + key + " " + std::to_string(i + 1));
+    }
+    return out;
+}
+
+std::optional<TableReader> TableReader::table(const std::string& key) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    const toml::table* t = n->as_table();
+    if (!t) type_error(key, "a table");
+    return TableReader(*t, file_, path_ + " " + key);
+}
+
+void TableReader::finish() const {
+    for (const auto& [k, v] : *table_) {
+        const std::string key(k.str());
+        if (!used_.count(key)) throw Error(path_ + ": unknown key '" + key + "'", position(file_, k.source()));
+    }
+}
+
+}  // namespace tessera::job

@@ -1,0 +1,63 @@
+// Typed, positioned access to one TOML table of a job file. Every key read is recorded so
+// that finish() can reject unknown keys with their position; every error names the
+// FILE:LINE:COL of the offending node.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/colour.hpp"
+#include "core/error.hpp"
+
+namespace tessera::job {
+
+class TableReader {
+public:
+    // path: how the table is named in messages, e.g. "tile 'wallpaper'" or "[[tile.class]] 2".
+    TableReader(const toml::table& table, std::filesystem::path file, std::string path);
+
+    SourcePos pos() const;                           // the table's own position
+    SourcePos pos(const std::string& key) const;     // the value's position (the table's if absent)
+    bool has(const std::string& key) const;
+
+    std::optional<std::string> string(const std::string& key);
+    std::optional<double> number(const std::string& key);  // integer or float
+    std::optional<std::int64_t> integer(const std::string& key);
+    std::optional<bool> boolean(const std::string& key);
+    std::optional<std::vector<double>> numbers(const std::string& key, std::size_t count);  // exactly count
+    std::optional<std::vector<std::string>> strings(const std::string& key);
+    // One of choices; the message lists them.
+    std::optional<std::string> choice(const std::string& key, const std::vector<std::string>& choices);
+    std::optional<Rgb> colour(const std::string& key);  // "#RRGGBB"
+    // A path relative to the job file's folder, which must name an existing regular file.
+    std::optional<std::filesystem::path> input_file(const std::string& key);
+    // An array of tables (e.g. [[tile.class]]); an empty vector when absent.
+    std::vector<TableReader> tables(const std::string& key);
+    std::optional<TableReader> table(const std::string& key);
+
+    // Range checks on a value already read, reported at the key's position.
+    void require(bool ok, const std::string& key, const std::string& what) const;
+
+    // Throws on the first key that was never read.
+    void finish() const;
+
+    const std::filesystem::path& file() const { return file_; }
+    const std::string& path() const { return path_; }
+
+private:
+    const toml::node* get(const std::string& key);
+    [[noreturn]] void type_error(const std::string& key, const char* expected) const;
+
+    const toml::table* table_;
+    std::filesystem::path file_;
+    std::string path_;
+    std::set<std::string> used_;
+};
+
+SourcePos position(const std::filesystem::path& file, const toml::source_region& region);
+
+}  // namespace tessera::job

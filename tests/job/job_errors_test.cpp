@@ -1,0 +1,78 @@
+// Bad job files: each gives one positioned line on stderr, exit code 2, and no output.
+#include <catch2/catch.hpp>
+
+#include <regex>
+
+#include "support.hpp"
+
+namespace {
+
+std::string leaf() { return (test::shared_dir() / "elements/twemoji/leaf.svg").string(); }
+
+std::string good_tile(const std::string& extra_tile = "", const std::string& extra_class = "") {
+    return "version = 1\noutput_dir = \"out\"\nseed = 3\n\n[[tile]]\nname = \"t\"\nsize_mm = [40, 30]\n"
+           "dpi = 72\nformats = [\"png\"]\n" + extra_tile +
+           "\n[[tile.class]]\nelement = \"" + leaf() + "\"\nsize_mm = 6\n" + extra_class;
+}
+
+struct Case {
+    const char* what;
+    std::string job;
+    int line;         // expected line of the position (0: any)
+    const char* word; // a word the message must contain
+};
+
+}  // namespace
+
+TEST_CASE("bad job files give one positioned line, exit 2 and no output", "[job][errors]") {
+    test::TempDir dir;
+    test::write_file(dir.path / "bad.svg", "<svg xmlns='http://www.w3.org/2000/svg'><rect width=");
+    const std::vector<Case> cases = {
+        {"syntax error", "version = 1\n[[tile]\nname = \"t\"\n", 2, ""},
+        {"unknown key", good_tile("colour = \"#FFFFFF\"\n"), 10, "unknown key 'colour'"},
+        {"wrong type", good_tile("dpi = \"high\"\n"), 0, "'dpi' must be a number"},
+        {"negative size", "version = 1\n[[tile]]\nname = \"t\"\nsize_mm = [-40, 30]\n[[tile.class]]\nelement = \"" + leaf() + "\"\nsize_mm = 6\n", 4, "positive"},
+        {"negative ratio", good_tile("", "ratio = -1\n"), 14, "ratio"},
+        {"unknown enum value", good_tile("repeat = \"diagonal\"\n"), 10, "expected one of"},
+        {"malformed colour", good_tile("background = \"#12345\"\n"), 10, "#RRGGBB"},
+        {"missing element file", good_tile("", "").replace(good_tile().find(leaf()), leaf().size(), "nope.svg"), 12, "no such file"},
+        {"unreadable SVG", good_tile("", "").replace(good_tile().find(leaf()), leaf().size(), "bad.svg"), 12, "SVG"},
+        {"tile with no classes", "version = 1\n[[tile]]\nname = \"t\"\nsize_mm = [40, 30]\n", 0, "[[tile.class]]"},
+        {"unsupported version", "version = 2\n[[tile]]\nname = \"t\"\n", 1, "version"},
+        {"name not a plain stem", good_tile().replace(good_tile().find("name = \"t\""), 10, "name = \"../t\""), 6, "plain file-name stem"},
+        {"absurd size", good_tile().replace(good_tile().find("size_mm = [40, 30]"), 18, "size_mm = [1000000, 1000000]").replace(good_tile().find("dpi = 72"), 8, "dpi = 1200"), 7, "too large"},
+        {"duplicate key", good_tile("dpi = 300\n"), 10, ""},
+        {"duplicate section name", good_tile() + "\n[[tile]]\nname = \"t\"\n", 16, "used by another"},
+        {"later section", good_tile() + "\n[[magic_sheet]]\nname = \"m\"\n", 0, "magic_sheet"},
+        {"version missing", "[[tile]]\nname = \"t\"\n", 0, "version"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.what << "\n" << c.job);
+        const auto job = dir.path / "job.toml";
+        test::write_file(job, c.job);
+        const auto before = test::list_files(dir.path);
+        const auto r = test::tessera("run '" + job.string() + "' --quiet");
+        INFO("stderr: " << r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(r.out.empty());
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        const std::regex positioned("^" + job.string() + ":(\\d+)(:\\d+)?: .+\n$");
+        std::smatch m;
+        const bool has_pos = std::regex_match(r.err, m, positioned);
+        CHECK(has_pos);
+        if (has_pos && c.line) CHECK(std::stoi(m[1]) == c.line);
+        CHECK(r.err.find(c.word) != std::string::npos);
+        CHECK(test::list_files(dir.path) == before);  // nothing written, not even the output dir
+    }
+}
+
+TEST_CASE("a missing job file and bad usage exit 2", "[job][errors]") {
+    CHECK(test::tessera("run /nonexistent/job.toml").exit_code == 2);
+    CHECK(test::tessera("run").exit_code == 2);
+    CHECK(test::tessera("run a.toml --bogus").exit_code == 2);
+    CHECK(test::tessera("frobnicate").exit_code == 2);
+    const auto v = test::tessera("--version");
+    CHECK(v.exit_code == 0);
+    CHECK(v.out.rfind("tessera ", 0) == 0);
+    CHECK(test::tessera("run --help").exit_code == 0);
+}

@@ -1,0 +1,96 @@
+// A multi-class tile job end to end: outputs exist, the samples CSV respects the proxies
+// across the torus, class counts follow the ratios, and re-runs are byte-identical.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include "support.hpp"
+
+namespace {
+
+struct Row { double x, y; int cls; double angle, a, b; };
+
+std::vector<Row> read_samples(const std::string& csv) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    REQUIRE(line == "x_mm,y_mm,class,angle_deg,a_mm,b_mm");
+    std::vector<Row> rows;
+    while (std::getline(in, line)) {
+        Row r;
+        char c;
+        std::istringstream s(line);
+        s >> r.x >> c >> r.y >> c >> r.cls >> c >> r.angle >> c >> r.a >> c >> r.b;
+        REQUIRE(s);
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+std::string twemoji(const char* name) { return (test::shared_dir() / "elements/twemoji" / name).string(); }
+
+std::string job_text(const std::string& proxy) {
+    std::string j = "version = 1\noutput_dir = \"out\"\nseed = 11\n\n[[tile]]\nname = \"garden\"\n"
+                    "size_mm = [120, 90]\ndpi = 100\nformats = [\"pdf\", \"svg\", \"png\"]\nexport_samples = true\n";
+    const char* elements[] = {"leaf.svg", "tulip.svg", "ladybug.svg"};
+    const double ratios[] = {1, 2, 3};
+    for (int i = 0; i < 3; ++i)
+        j += "\n[[tile.class]]\nelement = \"" + twemoji(elements[i]) + "\"\nsize_mm = " + std::to_string(6 - i) +
+             "\nratio = " + std::to_string(ratios[i]) + "\nproxy = \"" + proxy + "\"\norientation = \"random\"\n";
+    return j;
+}
+
+}  // namespace
+
+TEST_CASE("a multi-class tile job writes seamless outputs and a valid samples CSV", "[job][tile]") {
+    test::TempDir dir;
+    const auto job = dir.path / "job.toml";
+    test::write_file(job, job_text("circle"));
+    const auto r = test::tessera("run '" + job.string() + "' --quiet");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.empty());
+    const auto files = test::list_files(dir.path / "out");
+    CHECK(files == std::vector<std::string>{"garden.pdf", "garden.png", "garden.samples.csv", "garden.svg"});
+
+    const auto rows = read_samples(test::read_file(dir.path / "out/garden.samples.csv"));
+    REQUIRE(rows.size() > 100);
+    // Circles: the exact toroidal test needs no ellipse algebra.
+    const double W = 120, H = 90;
+    double worst = 1e9;
+    int counts[3] = {};
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        REQUIRE(rows[i].a == Approx(rows[i].b));
+        REQUIRE(rows[i].x >= 0);
+        REQUIRE(rows[i].x < W);
+        REQUIRE(rows[i].y >= 0);
+        REQUIRE(rows[i].y < H);
+        ++counts[rows[i].cls];
+        for (std::size_t j = i + 1; j < rows.size(); ++j) {
+            double dx = std::fabs(rows[i].x - rows[j].x), dy = std::fabs(rows[i].y - rows[j].y);
+            dx = std::min(dx, W - dx);
+            dy = std::min(dy, H - dy);
+            worst = std::min(worst, std::hypot(dx, dy) - rows[i].a - rows[j].a);
+        }
+    }
+    CHECK(worst > -1e-6);
+    const double total = counts[0] + counts[1] + counts[2];
+    for (int c = 0; c < 3; ++c) CHECK(std::fabs(counts[c] / total - (c + 1) / 6.0) <= 0.05 * (c + 1) / 6.0);
+
+    // Same job and seed: byte-identical files.
+    const auto again = test::tessera("run '" + job.string() + "' --quiet --out '" + (dir.path / "again").string() + "'");
+    REQUIRE(again.exit_code == 0);
+    for (const auto& f : files)
+        CHECK(test::read_file(dir.path / "out" / f) == test::read_file(dir.path / "again" / f));
+}
+
+TEST_CASE("a different seed gives a different layout", "[job][tile]") {
+    test::TempDir dir;
+    std::string text = job_text("ellipse");
+    test::write_file(dir.path / "a.toml", text);
+    test::write_file(dir.path / "b.toml", text.replace(text.find("seed = 11"), 9, "seed = 12"));
+    REQUIRE(test::tessera("run '" + (dir.path / "a.toml").string() + "' --quiet --out '" + (dir.path / "a").string() + "'").exit_code == 0);
+    REQUIRE(test::tessera("run '" + (dir.path / "b.toml").string() + "' --quiet --out '" + (dir.path / "b").string() + "'").exit_code == 0);
+    CHECK(test::read_file(dir.path / "a/garden.samples.csv") != test::read_file(dir.path / "b/garden.samples.csv"));
+}

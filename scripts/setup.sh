@@ -6,3 +6,5 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
+build/tessera run examples/wallpaper.toml
+echo "Example outputs:" && ls -l out/

@@ -2,7 +2,16 @@
 
 namespace tessera {
 
-static std::string format(const std::string& message, const SourcePos& pos) {
+// One line, always: messages from libraries (librsvg, toml++) may carry newlines.
+static std::string one_line(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    return s;
+}
+
+static std::string format(const std::string& raw, const SourcePos& pos) {
+    const std::string message = one_line(raw);
     if (pos.file.empty()) return message;
     std::string out = pos.file;
     if (pos.line > 0) {

@@ -55,12 +55,13 @@ void parse_class(TableReader& c, TileJob& tile) {
     c.finish();
 
     print::Element element;
+    print::Proxy fitted;
     try {
         element = print::load_element(*element_file);
-    } catch (const Error& e) {
+        fitted = print::fit_proxy(element, *size, proxy);
+    } catch (const Error& e) {  // report it where the job names the file
         throw Error(c.path() + ": element: " + e.message(), c.pos("element"));
     }
-    const print::Proxy fitted = print::fit_proxy(element, *size, proxy);
     tile.classes.push_back({element, *size, fitted});
 
     sampler::ClassParams p;

@@ -6,7 +6,8 @@
 
 #include "job/context.hpp"
 #include "job/toml_reader.hpp"
-#include "print/tile_render.hpp"
+#include "print/element_proxy.hpp"
+#include "print/tile.hpp"
 #include "sampler/sampler.hpp"
 
 namespace tessera::job {

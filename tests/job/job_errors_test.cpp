@@ -15,6 +15,10 @@ std::string good_tile(const std::string& extra_tile = "", const std::string& ext
            "\n[[tile.class]]\nelement = \"" + leaf() + "\"\nsize_mm = 6\n" + extra_class;
 }
 
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+    return s.replace(s.find(from), from.size(), to);
+}
+
 struct Case {
     const char* what;
     std::string job;
@@ -30,17 +34,18 @@ TEST_CASE("bad job files give one positioned line, exit 2 and no output", "[job]
     const std::vector<Case> cases = {
         {"syntax error", "version = 1\n[[tile]\nname = \"t\"\n", 2, ""},
         {"unknown key", good_tile("colour = \"#FFFFFF\"\n"), 10, "unknown key 'colour'"},
-        {"wrong type", good_tile("dpi = \"high\"\n"), 0, "'dpi' must be a number"},
+        {"wrong type", good_tile("export_samples = \"yes\"\n"), 10, "'export_samples' must be true or false"},
+        {"wrong type in a class", good_tile("", "ratio = \"big\"\n"), 14, "'ratio' must be a number"},
         {"negative size", "version = 1\n[[tile]]\nname = \"t\"\nsize_mm = [-40, 30]\n[[tile.class]]\nelement = \"" + leaf() + "\"\nsize_mm = 6\n", 4, "positive"},
         {"negative ratio", good_tile("", "ratio = -1\n"), 14, "ratio"},
         {"unknown enum value", good_tile("repeat = \"diagonal\"\n"), 10, "expected one of"},
         {"malformed colour", good_tile("background = \"#12345\"\n"), 10, "#RRGGBB"},
-        {"missing element file", good_tile("", "").replace(good_tile().find(leaf()), leaf().size(), "nope.svg"), 12, "no such file"},
-        {"unreadable SVG", good_tile("", "").replace(good_tile().find(leaf()), leaf().size(), "bad.svg"), 12, "SVG"},
+        {"missing element file", replaced(good_tile(), leaf(), "nope.svg"), 12, "no such file"},
+        {"unreadable SVG", replaced(good_tile(), leaf(), "bad.svg"), 12, "SVG"},
         {"tile with no classes", "version = 1\n[[tile]]\nname = \"t\"\nsize_mm = [40, 30]\n", 0, "[[tile.class]]"},
         {"unsupported version", "version = 2\n[[tile]]\nname = \"t\"\n", 1, "version"},
-        {"name not a plain stem", good_tile().replace(good_tile().find("name = \"t\""), 10, "name = \"../t\""), 6, "plain file-name stem"},
-        {"absurd size", good_tile().replace(good_tile().find("size_mm = [40, 30]"), 18, "size_mm = [1000000, 1000000]").replace(good_tile().find("dpi = 72"), 8, "dpi = 1200"), 7, "too large"},
+        {"name not a plain stem", replaced(good_tile(), "name = \"t\"", "name = \"../t\""), 6, "plain file-name stem"},
+        {"absurd size", replaced(replaced(good_tile(), "size_mm = [40, 30]", "size_mm = [1000000, 1000000]"), "dpi = 72", "dpi = 1200"), 7, "too large"},
         {"duplicate key", good_tile("dpi = 300\n"), 10, ""},
         {"duplicate section name", good_tile() + "\n[[tile]]\nname = \"t\"\n", 16, "used by another"},
         {"later section", good_tile() + "\n[[magic_sheet]]\nname = \"m\"\n", 0, "magic_sheet"},

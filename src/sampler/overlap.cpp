@@ -47,12 +47,12 @@ std::size_t count_overlapping_pairs(const std::vector<Sample>& samples, const Do
     reach *= 2;
     std::vector<Sample> shrunk = samples;
     for (auto& s : shrunk) s.a = std::max(0.0, s.a - tolerance_mm / 2), s.b = std::max(0.0, s.b - tolerance_mm / 2);
-    BackgroundGrid grid(domain.width, domain.height, std::max(reach, 1e-9), domain.toroidal);
+    BackgroundGrid<std::int32_t> grid(domain.width, domain.height, std::max(reach, 1e-9), domain.toroidal);
     for (std::size_t i = 0; i < samples.size(); ++i) grid.insert(samples[i].p.x, samples[i].p.y, static_cast<std::int32_t>(i));
     std::size_t pairs = 0;
     for (std::size_t i = 0; i < shrunk.size(); ++i) {
         const Sample& p = shrunk[i];
-        grid.visit(p.p.x - reach, p.p.y - reach, p.p.x + reach, p.p.y + reach, [&](std::int32_t j, double sx, double sy) {
+        grid.visit(p.p.x, p.p.y, reach, reach, [&](std::int32_t j, double sx, double sy) {
             // Count each pair once (j > i); a sample meets itself only as a shifted image.
             const bool self_image = static_cast<std::size_t>(j) == i && (sx != 0 || sy != 0);
             if ((static_cast<std::size_t>(j) > i || self_image) && proxies_overlap(p, shrunk[j], {sx, sy})) ++pairs;

@@ -13,9 +13,15 @@
 //   distribution, no wasted draws, and it also covers elongated metric ellipses.
 // - A trial outside a non-toroidal domain counts as a failed attempt (the thesis loops),
 //   so a domain smaller than a proxy cannot hang the sampler.
-// - The search box covers the metric ellipses of both frames and the raw proxies'
+// - Conflict search (§3.3.4): the thesis searches the grid cells under each trial's
+//   bounding box. All trials around one active sample p (up to k of them, of one class:
+//   the fill rates change only on acceptance) lie in a known box around p, so we gather
+//   the samples under that box once per pick of p and test each trial against that
+//   short list. The boxes cover the metric ellipses of both frames and the raw proxies'
 //   Minkowski sum, not only the trial's ellipse: with the asymmetric metric a conflict
 //   found by d(q, t) can lie outside the trial's own ellipse.
+// - Each class has its own grid, with cells sized to its own exclusion ellipse (see
+//   make_tables), instead of one grid with cells of r_min / sqrt(2) for all.
 #include "sampler/sampler.hpp"
 
 #include <algorithm>
@@ -55,12 +61,13 @@ struct Tables {
     std::vector<double> a, b;                // raw semi-axes
     std::vector<double> fixed_c, fixed_s;    // direction of Fixed classes
     std::vector<std::uint8_t> circle;        // a == b
-    std::vector<double> raw_x, raw_y;        // half-extents of a box holding the raw proxy at any of its angles
     std::vector<double> axis_a, axis_b;      // metric ellipse axes a', b' of a pair (symmetric)
     std::vector<double> inv_a2, inv_b2;      // 1 / a'^2, 1 / b'^2
     std::vector<double> sum_a2;              // (a_i + a_j)^2 (circumscribed): beyond it raw proxies cannot overlap
+    std::vector<double> reach;               // beyond this centre distance a pair cannot conflict at all
     std::vector<std::uint8_t> exact;         // the pair needs the exact overlap test (not two circles)
-    std::vector<double> partner_x, partner_y;  // [trial i * n + partner j]: half-extents of j's metric box
+    std::vector<double> conflict_x, conflict_y;  // [trial i * n + partner j]: half-extents of the box of
+                                                 // offsets q - t at which they can conflict, any angles
     std::vector<double> cell;                // per class: background grid cell size
 };
 
@@ -87,13 +94,9 @@ Tables make_tables(const std::vector<ClassParams>& classes) {
         if (classes[j].orientation != Orientation::Fixed) return std::max(ea, eb);
         return x ? box_x(ea, eb, t.fixed_c[j], t.fixed_s[j]) : box_y(ea, eb, t.fixed_c[j], t.fixed_s[j]);
     };
-    for (int j = 0; j < n; ++j) {
-        t.raw_x.push_back(extent(j, t.a[j], t.b[j], true));
-        t.raw_y.push_back(extent(j, t.a[j], t.b[j], false));
-    }
     const std::size_t nn = static_cast<std::size_t>(n) * n;
     t.axis_a.resize(nn), t.axis_b.resize(nn), t.inv_a2.resize(nn), t.inv_b2.resize(nn);
-    t.sum_a2.resize(nn), t.exact.resize(nn), t.partner_x.resize(nn), t.partner_y.resize(nn);
+    t.sum_a2.resize(nn), t.reach.resize(nn), t.exact.resize(nn), t.conflict_x.resize(nn), t.conflict_y.resize(nn);
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             const std::size_t ij = static_cast<std::size_t>(i) * n + j;
@@ -102,34 +105,55 @@ Tables make_tables(const std::vector<ClassParams>& classes) {
             t.inv_a2[ij] = 1 / (ax.x * ax.x), t.inv_b2[ij] = 1 / (ax.y * ax.y);
             const double reach = std::max(t.a[i], t.b[i]) + std::max(t.a[j], t.b[j]);
             t.sum_a2[ij] = reach * reach;
+            t.reach[ij] = std::max({ax.x, ax.y, reach});
             t.exact[ij] = !(t.circle[i] && t.circle[j]);
-            t.partner_x[ij] = extent(j, ax.x, ax.y, true);
-            t.partner_y[ij] = extent(j, ax.x, ax.y, false);
+            // A conflict is d(t, q) < 1 (t's metric ellipse), d(q, t) < 1 (q's), or raw
+            // overlap (Minkowski sum: its box is the sum of the raw boxes).
+            for (const bool x : {true, false}) {
+                const double e = std::max({extent(i, ax.x, ax.y, x), extent(j, ax.x, ax.y, x),
+                                           extent(i, t.a[i], t.b[i], x) + extent(j, t.a[j], t.b[j], x)});
+                (x ? t.conflict_x : t.conflict_y)[ij] = e;
+            }
         }
-    // §3.2.1: cells of at most r_min / sqrt(2), r_min the smallest distance between two
-    // centres in the grid. Each class has its own grid, so r_min is the class's own: the
-    // minor axis of its metric ellipse with itself. A cell then holds at most one sample,
-    // and a sparse class (large r^scale) is searched with few, large cells.
+    // §3.2.1 bounds cells by r_min / sqrt(2) (r_min the smallest centre distance) so that
+    // a cell holds at most one sample. Our cells hold lists, so we size them for speed
+    // instead: each class's grid gets cells of 1.5 times the geometric-mean radius of its
+    // exclusion ellipse with itself, about one sample per cell. The thesis's bound would
+    // leave most cells empty for a sparse class or an elongated proxy, and a visit costs
+    // more per cell than per sample.
     for (int j = 0; j < n; ++j) {
         const std::size_t jj = static_cast<std::size_t>(j) * n + j;
-        t.cell.push_back(std::min(t.axis_a[jj], t.axis_b[jj]) / std::sqrt(2.0));
+        t.cell.push_back(2.0 * std::sqrt(t.axis_a[jj] * t.axis_b[jj]));
     }
     return t;
 }
 
-// The accepted samples as flat arrays (the hot loop reads only these).
-struct Store {
-    std::vector<double> x, y, c, s;
-    std::vector<kernel::Shape> shape;
-    std::vector<int> cls;
-    std::vector<double> angle;  // radians, for the output
+// What the conflict test reads of an accepted sample, stored inline in the grid cells.
+struct Hot {
+    double x, y, c, s;  // centre and direction
+    std::int32_t cls, index;
 };
 
-// A trial: position, class, direction and raw shape.
+// The accepted samples, in acceptance order.
+struct Store {
+    std::vector<Hot> hot;
+    std::vector<kernel::Shape> shape;  // read only by the rare exact test
+    std::vector<double> angle;         // radians, for the output
+};
+
+// A trial: position, offset from the active sample it was drawn around (before the
+// wrap), class, direction and raw shape.
 struct Trial {
-    double x, y, c, s, angle;
+    double x, y, dx, dy, c, s, angle;
     int cls;
     kernel::Shape shape;
+};
+
+// An accepted sample near the active one, with its position relative to it (the image
+// nearest to it in a toroidal domain) and the square of its pair's reach.
+struct Near {
+    double x, y, c, s, reach2;
+    std::int32_t cls, index;
 };
 
 class Sampler {
@@ -146,17 +170,25 @@ private:
     int next_class() const;
     void draw_direction(int cls, Trial& t);
     bool generate_trial(std::int32_t p, Trial& t);
+    void gather(std::int32_t p, int cls);
+    bool self_conflict(const Trial& t) const;
     bool conflicts(const Trial& t) const;
     bool pair_conflict(const Trial& t, double dx, double dy, int qc, double qcos, double qsin,
                        const kernel::Shape& qshape) const;
     void accept(const Trial& t);
+    // Out of line: rarely reached, and it would bloat the hot loop.
+    [[gnu::noinline]] static bool exact_overlap(double dx, double dy, const kernel::Shape& a, const kernel::Shape& b) {
+        return kernel::ellipses_overlap(dx, dy, a, b);
+    }
 
     const Domain& domain_;
     const std::vector<ClassParams>& classes_;
     Rng& rng_;
     const Options& options_;
     Tables t_;
-    std::vector<BackgroundGrid> grids_;  // one per class
+    std::vector<BackgroundGrid<Hot>> grids_;  // one per class
+    std::vector<Near> near_;                   // gather(): samples around the active one
+    int next_class_ = 0;                       // next_class() for the current counts
     Store s_;
     std::vector<std::size_t> count_;
 };
@@ -192,7 +224,10 @@ void Sampler::draw_direction(int cls, Trial& t) {
             // the loop; the angle itself is computed only for accepted samples.
             double x, y, r2;
             do {
-                x = rng_.uniform(-1, 1), y = rng_.uniform(-1, 1), r2 = x * x + y * y;
+                const std::uint64_t bits = rng_.next();
+                x = static_cast<double>(bits >> 32) * (2.0 / 4294967296.0) - 1;
+                y = static_cast<double>(bits & 0xFFFFFFFFu) * (2.0 / 4294967296.0) - 1;
+                r2 = x * x + y * y;
             } while (r2 > 1 || r2 < 1e-12);
             const double inv = 1 / std::sqrt(r2);
             t.c = x * inv, t.s = y * inv;
@@ -209,17 +244,22 @@ void Sampler::draw_direction(int cls, Trial& t) {
 // Algorithm 2: a trial of the next class around accepted sample p. Returns false if it
 // fell outside a non-toroidal domain.
 bool Sampler::generate_trial(std::int32_t p, Trial& t) {
-    t.cls = next_class();
+    t.cls = next_class_;
     draw_direction(t.cls, t);
-    const double pc = s_.c[p], ps = s_.s[p];
-    const std::size_t pair = static_cast<std::size_t>(s_.cls[p]) * t_.n + t.cls;
+    const Hot& from = s_.hot[p];
+    const double pc = from.c, ps = from.s;
+    const std::size_t pair = static_cast<std::size_t>(from.cls) * t_.n + t.cls;
     const double A = t_.axis_a[pair], B = t_.axis_b[pair];
     const bool same_frame = (pc == t.c && ps == t.s) || A == B;
     double dx, dy;
     for (;;) {
         double ux, uy, r2;
         do {
-            ux = rng_.uniform(-1.5, 1.5), uy = rng_.uniform(-1.5, 1.5), r2 = ux * ux + uy * uy;
+            // Both coordinates from one draw: 32 random bits each are ample for a position.
+            const std::uint64_t bits = rng_.next();
+            ux = static_cast<double>(bits >> 32) * (3.0 / 4294967296.0) - 1.5;
+            uy = static_cast<double>(bits & 0xFFFFFFFFu) * (3.0 / 4294967296.0) - 1.5;
+            r2 = ux * ux + uy * uy;
         } while (r2 < 1 || r2 >= 2.25);
         // The union of the two annuli {1 <= d < 1.5} in p's and in t's frame (equal areas):
         // draw from either with probability 1/2, keep a point in both with probability 1/2.
@@ -234,12 +274,16 @@ bool Sampler::generate_trial(std::int32_t p, Trial& t) {
         if (d2 < 2.25 && (rng_.next() & 1)) continue;
         break;
     }
-    t.x = s_.x[p] + dx;
-    t.y = s_.y[p] + dy;
+    t.dx = dx, t.dy = dy;
+    t.x = from.x + dx;
+    t.y = from.y + dy;
     if (domain_.toroidal) {
-        t.x -= domain_.width * std::floor(t.x / domain_.width);
-        t.y -= domain_.height * std::floor(t.y / domain_.height);
-        if (t.x >= domain_.width) t.x = 0;  // floor rounding of a tiny negative value
+        // A trial is at most a few proxies from p, inside the tile, so one step wraps it.
+        if (t.x < 0) t.x += domain_.width; else if (t.x >= domain_.width) t.x -= domain_.width;
+        if (t.y < 0) t.y += domain_.height; else if (t.y >= domain_.height) t.y -= domain_.height;
+        if (t.x < 0 || t.x >= domain_.width) t.x -= domain_.width * std::floor(t.x / domain_.width);  // tiny tiles
+        if (t.y < 0 || t.y >= domain_.height) t.y -= domain_.height * std::floor(t.y / domain_.height);
+        if (t.x >= domain_.width) t.x = 0;  // rounding of a tiny negative value
         if (t.y >= domain_.height) t.y = 0;
     } else if (t.x < 0 || t.y < 0 || t.x >= domain_.width || t.y >= domain_.height) {
         return false;
@@ -252,49 +296,71 @@ bool Sampler::generate_trial(std::int32_t p, Trial& t) {
 inline bool Sampler::pair_conflict(const Trial& t, double dx, double dy, int qc, double qcos, double qsin,
                                    const kernel::Shape& qshape) const {
     const std::size_t pair = static_cast<std::size_t>(t.cls) * t_.n + qc;
+    const double d2 = dx * dx + dy * dy;
     const double ia = t_.inv_a2[pair], ib = t_.inv_b2[pair];  // the pair's metric axes are symmetric
-    if (ia == ib) return (dx * dx + dy * dy) * ia < 1 || (t_.exact[pair] && dx * dx + dy * dy < t_.sum_a2[pair] &&
-                                                          kernel::ellipses_overlap(dx, dy, t.shape, qshape));
-    if (kernel::metric_d2(dx, dy, t.c, t.s, ia, ib) < 1) return true;
-    if (kernel::metric_d2(dx, dy, qcos, qsin, ia, ib) < 1) return true;
-    return t_.exact[pair] && dx * dx + dy * dy < t_.sum_a2[pair] && kernel::ellipses_overlap(dx, dy, t.shape, qshape);
+    if (ia == ib) {
+        if (d2 * ia < 1) return true;
+    } else if (kernel::metric_d2(dx, dy, t.c, t.s, ia, ib) < 1 || kernel::metric_d2(dx, dy, qcos, qsin, ia, ib) < 1) {
+        return true;
+    }
+    return t_.exact[pair] && d2 < t_.sum_a2[pair] && exact_overlap(dx, dy, t.shape, qshape);
 }
 
-bool Sampler::conflicts(const Trial& t) const {
-    const int c = t.cls;
-    const double raw_x = box_x(t_.a[c], t_.b[c], t.c, t.s), raw_y = box_y(t_.a[c], t_.b[c], t.c, t.s);
-    const auto test = [&](std::int32_t q, double sx, double sy) {
-        return pair_conflict(t, s_.x[q] + sx - t.x, s_.y[q] + sy - t.y, s_.cls[q], s_.c[q], s_.s[q], s_.shape[q]);
-    };
+// The samples that trials of class cls around p can conflict with: the trial offsets
+// lie in the box of the annulus d < 1.5 in p's frame or in the trial's, and conflicts in
+// the conflict box around the trial.
+void Sampler::gather(std::int32_t p, int cls) {
+    near_.clear();
+    const Hot& from = s_.hot[p];
+    const std::size_t pair = static_cast<std::size_t>(from.cls) * t_.n + cls;
+    const double A = 1.5 * t_.axis_a[pair], B = 1.5 * t_.axis_b[pair];
+    const bool fixed = classes_[cls].orientation == Orientation::Fixed;
+    const double ox = std::max(box_x(A, B, from.c, from.s),
+                               fixed ? box_x(A, B, t_.fixed_c[cls], t_.fixed_s[cls]) : std::max(A, B));
+    const double oy = std::max(box_y(A, B, from.c, from.s),
+                               fixed ? box_y(A, B, t_.fixed_c[cls], t_.fixed_s[cls]) : std::max(A, B));
     for (int j = 0; j < t_.n; ++j) {
-        const std::size_t cj = static_cast<std::size_t>(c) * t_.n + j;
-        // Conflicts with class j lie in the trial's metric box, in j's metric box (the
-        // asymmetric d(q, t) < 1), or in the raw Minkowski sum (box: sum of the raw boxes).
-        const double hx = std::max({box_x(t_.axis_a[cj], t_.axis_b[cj], t.c, t.s), t_.partner_x[cj], raw_x + t_.raw_x[j]});
-        const double hy = std::max({box_y(t_.axis_a[cj], t_.axis_b[cj], t.c, t.s), t_.partner_y[cj], raw_y + t_.raw_y[j]});
-        if (j == c && domain_.toroidal && (2 * hx >= domain_.width || 2 * hy >= domain_.height)) {
-            // A tile smaller than the exclusion zone: the trial can meet its own images.
-            const int mx = static_cast<int>(std::ceil(hx / domain_.width));
-            const int my = static_cast<int>(std::ceil(hy / domain_.height));
-            for (int v = -my; v <= my; ++v)
-                for (int u = -mx; u <= mx; ++u)
-                    if ((u || v) && pair_conflict(t, u * domain_.width, v * domain_.height, c, t.c, t.s, t.shape))
-                        return true;
-        }
-        if (grids_[j].visit(t.x - hx, t.y - hy, t.x + hx, t.y + hy, test)) return true;
+        const std::size_t cj = static_cast<std::size_t>(cls) * t_.n + j;
+        const double reach2 = t_.reach[cj] * t_.reach[cj];
+        grids_[j].visit(from.x, from.y, ox + t_.conflict_x[cj], oy + t_.conflict_y[cj], [&](const Hot& q, double sx, double sy) {
+            near_.push_back({q.x + sx - from.x, q.y + sy - from.y, q.c, q.s, reach2, q.cls, q.index});
+            return false;
+        });
     }
+}
+
+// A tile smaller than the exclusion zone: the trial can meet its own images.
+bool Sampler::self_conflict(const Trial& t) const {
+    if (!domain_.toroidal) return false;
+    const std::size_t cc = static_cast<std::size_t>(t.cls) * t_.n + t.cls;
+    const double hx = t_.conflict_x[cc], hy = t_.conflict_y[cc];
+    if (2 * hx < domain_.width && 2 * hy < domain_.height) return false;
+    const int mx = static_cast<int>(std::ceil(hx / domain_.width));
+    const int my = static_cast<int>(std::ceil(hy / domain_.height));
+    for (int v = -my; v <= my; ++v)
+        for (int u = -mx; u <= mx; ++u)
+            if ((u || v) && pair_conflict(t, u * domain_.width, v * domain_.height, t.cls, t.c, t.s, t.shape)) return true;
     return false;
 }
 
+// IsConflict: the trial against the gathered samples (and its own images).
+bool Sampler::conflicts(const Trial& t) const {
+    for (const Near& q : near_) {
+        const double dx = q.x - t.dx, dy = q.y - t.dy;
+        if (dx * dx + dy * dy < q.reach2 && pair_conflict(t, dx, dy, q.cls, q.c, q.s, s_.shape[q.index])) return true;
+    }
+    return self_conflict(t);
+}
+
 void Sampler::accept(const Trial& t) {
-    const auto index = static_cast<std::int32_t>(s_.x.size());
-    s_.x.push_back(t.x), s_.y.push_back(t.y), s_.c.push_back(t.c), s_.s.push_back(t.s);
+    const Hot h{t.x, t.y, t.c, t.s, t.cls, static_cast<std::int32_t>(s_.hot.size())};
+    s_.hot.push_back(h);
     s_.shape.push_back(t.shape);
-    s_.cls.push_back(t.cls);
     s_.angle.push_back(std::isnan(t.angle) ? std::atan2(t.s, t.c) : t.angle);
-    grids_[t.cls].insert(t.x, t.y, index);
+    grids_[t.cls].insert(t.x, t.y, h);
     ++count_[t.cls];
-    if (options_.progress && s_.x.size() % 4096 == 0) options_.progress(s_.x.size());
+    next_class_ = next_class();
+    if (options_.progress && s_.hot.size() % 4096 == 0) options_.progress(s_.hot.size());
 }
 
 std::vector<Sample> Sampler::run() {
@@ -305,31 +371,32 @@ std::vector<Sample> Sampler::run() {
     first.x = rng_.uniform(0, domain_.width);
     first.y = rng_.uniform(0, domain_.height);
     first.shape = kernel::shape(t_.a[first.cls], t_.b[first.cls], first.c, first.s);
-    if (!conflicts(first)) accept(first);  // only a tile smaller than the proxy rejects it
+    if (!self_conflict(first)) accept(first);  // only a tile smaller than the proxy rejects it
 
     std::vector<std::int32_t> active;
-    if (!s_.x.empty()) active.push_back(0);
+    if (!s_.hot.empty()) active.push_back(0);
     Trial t;
     while (!active.empty()) {
         const std::size_t slot = rng_.below(active.size());
         const std::int32_t p = active[slot];
+        gather(p, next_class_);
         bool found = false;
         for (int attempt = 0; attempt < options_.k && !found; ++attempt)
             found = generate_trial(p, t) && !conflicts(t);
         if (found) {
-            active.push_back(static_cast<std::int32_t>(s_.x.size()));
+            active.push_back(static_cast<std::int32_t>(s_.hot.size()));
             accept(t);
         } else {
             active[slot] = active.back();  // retire p in O(1)
             active.pop_back();
         }
     }
-    if (options_.progress) options_.progress(s_.x.size());
+    if (options_.progress) options_.progress(s_.hot.size());
 
-    std::vector<Sample> out(s_.x.size());
+    std::vector<Sample> out(s_.hot.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
-        const int c = s_.cls[i];
-        out[i] = {{s_.x[i], s_.y[i]}, c, s_.angle[i], t_.a[c], t_.b[c]};
+        const Hot& h = s_.hot[i];
+        out[i] = {{h.x, h.y}, h.cls, s_.angle[i], t_.a[h.cls], t_.b[h.cls]};
     }
     return out;
 }

@@ -16,7 +16,7 @@ std::vector<double> nearest_neighbour_distances(const std::vector<Vec2>& points,
     std::vector<double> out(n, INFINITY);
     if (n < 2 && !toroidal) return out;
     const double cell = std::sqrt(width * height / static_cast<double>(n));  // about one point per cell
-    BackgroundGrid grid(width, height, cell, toroidal);
+    BackgroundGrid<std::int32_t> grid(width, height, cell, toroidal);
     for (std::size_t i = 0; i < n; ++i) grid.insert(points[i].x, points[i].y, static_cast<std::int32_t>(i));
     const double reach_limit = toroidal ? std::hypot(width, height) : INFINITY;
     for (std::size_t i = 0; i < n; ++i) {
@@ -24,7 +24,7 @@ std::vector<double> nearest_neighbour_distances(const std::vector<Vec2>& points,
         double best2 = INFINITY;
         // Search boxes of growing half-size until the box holds a point closer than its half-size.
         for (double r = cell;; r *= 2) {
-            grid.visit(p.x - r, p.y - r, p.x + r, p.y + r, [&](std::int32_t j, double sx, double sy) {
+            grid.visit(p.x, p.y, r, r, [&](std::int32_t j, double sx, double sy) {
                 if (static_cast<std::size_t>(j) == i && sx == 0 && sy == 0) return false;
                 const double dx = points[j].x + sx - p.x, dy = points[j].y + sy - p.y;
                 best2 = std::min(best2, dx * dx + dy * dy);

@@ -47,7 +47,7 @@ tessera_module(sampler DEPS core)
 tessera_module(palette DEPS core LIBS Eigen3::Eigen)
 tessera_module(evcs DEPS core)
 tessera_module(coloring DEPS core palette LIBS PkgConfig::RSVG PkgConfig::CAIRO)
-tessera_module(print DEPS core sampler evcs LIBS PkgConfig::CAIRO PkgConfig::RSVG PkgConfig::PNG PkgConfig::TIFF hpdf)
+tessera_module(print DEPS core sampler evcs LIBS PkgConfig::CAIRO PkgConfig::RSVG PkgConfig::PNG PkgConfig::TIFF PkgConfig::TOMLPP hpdf)
 tessera_module(job DEPS core sampler palette evcs coloring print LIBS PkgConfig::TOMLPP)
 tessera_module(cli DEPS job LIBS Boost::program_options)
 

@@ -1,0 +1,32 @@
+// Output profiles (output_profiles/NAME.toml): the page, resolution and margins a print job
+// targets. Keys: name, media, page_size_pt = [w, h], dpi, margin_pt; unknown keys are errors.
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace tessera::print {
+
+struct OutputProfile {
+    std::string name;
+    std::string media;
+    double page_width_pt = 0, page_height_pt = 0;
+    int dpi = 0;
+    double margin_pt = 0;
+
+    // Lengths on the device grid (whole pixels; read_output_profile checks they are whole).
+    int page_width_px() const;
+    int page_height_px() const;
+    int margin_px() const;
+};
+
+// Throws tessera::Error with the file position of what is wrong.
+OutputProfile read_output_profile(const std::filesystem::path& file);
+
+// The file of a named profile: <search_dir>/output_profiles/NAME.toml if it exists, else the
+// project's output_profiles/NAME.toml. Throws tessera::Error at pos for unknown names.
+std::filesystem::path find_output_profile(const std::string& name, const std::filesystem::path& search_dir,
+                                          const SourcePos& pos);
+
+}  // namespace tessera::print

@@ -1,0 +1,162 @@
+#include "print/share_pdf.hpp"
+
+#include <algorithm>
+#include <hpdf.h>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+
+namespace tessera::print {
+
+namespace {
+
+// Device pixels per step of the grid on which every offset lies: the smallest whole number of
+// points that is also a whole number of device pixels (3 pt at 600 and 1200 dpi), so offsets
+// are exact both in the PDF's numbers and on the device.
+int grid_step_px(int dpi) { return dpi / std::gcd(72, dpi); }
+
+int floor_to(int v, int step) { return v / step * step; }
+int ceil_to(int v, int step) { return (v + step - 1) / step * step; }
+
+}  // namespace
+
+ShareLayout share_layout(const OutputProfile& profile, cv::Size input, int k, const SourcePos& pos) {
+    if (k < 1) throw Error("dots_per_subpixel must be at least 1", pos);
+    const int step = grid_step_px(profile.dpi);
+    const int m = profile.margin_px();
+    const int x0 = ceil_to(m, step), x1 = floor_to(profile.page_width_px() - m, step);
+    const int y0 = ceil_to(m, step), y1 = floor_to(profile.page_height_px() - m, step);
+    ShareLayout l;
+    l.dots_per_subpixel = k;
+    l.page_width_px = profile.page_width_px();
+    l.page_height_px = profile.page_height_px();
+    l.image_width_px = 2 * input.width * k;
+    l.image_height_px = 2 * input.height * k;
+    if (l.image_width_px > x1 - x0 || l.image_height_px > y1 - y0) {
+        const int max_w = (x1 - x0) / (2 * k), max_h = (y1 - y0) / (2 * k);
+        throw Error("a " + std::to_string(input.width) + "x" + std::to_string(input.height) + " set at " +
+                        std::to_string(k) + " dots per subpixel needs " + std::to_string(l.image_width_px) + "x" +
+                        std::to_string(l.image_height_px) + " device pixels; the largest input that fits on '" +
+                        profile.name + "' (" + std::to_string(profile.dpi) + " dpi) is " + std::to_string(max_w) + "x" +
+                        std::to_string(max_h) + " pixels",
+                    pos);
+    }
+    l.image_left_px = x0 + floor_to((x1 - x0 - l.image_width_px) / 2, step);
+    // PDF measures from the bottom: keep the image's bottom edge on the grid.
+    const int bottom = (l.page_height_px - y1) + floor_to((y1 - y0 - l.image_height_px) / 2, step);
+    l.image_top_px = l.page_height_px - bottom - l.image_height_px;
+    return l;
+}
+
+namespace {
+
+struct PdfError {
+    HPDF_STATUS code = 0, detail = 0;
+};
+
+void on_error(HPDF_STATUS code, HPDF_STATUS detail, void* user) {
+    auto* e = static_cast<PdfError*>(user);
+    if (!e->code) *e = {code, detail};
+}
+
+// Packs the sheet at device resolution: 4 bits per pixel (C, M, Y, K), 1 = ink. The image is
+// 2W*k wide, always even, so rows never need padding (libharu 2.3.0 mishandles it).
+std::vector<HPDF_BYTE> pack_cmyk(const std::vector<cv::Mat1b>& planes, int k) {
+    const int w = planes[0].cols * k, h = planes[0].rows * k;
+    std::vector<HPDF_BYTE> out(static_cast<std::size_t>(w / 2) * h, 0);
+    for (int y = 0; y < h; ++y) {
+        HPDF_BYTE* row = &out[static_cast<std::size_t>(y) * (w / 2)];
+        for (int x = 0; x < w; ++x) {
+            unsigned nibble = 0;
+            if (planes.size() == 1) {
+                nibble = planes[0](y / k, x / k) ? 0u : 1u;  // K
+            } else {
+                for (int c = 0; c < 3; ++c) nibble |= (planes[c](y / k, x / k) ? 0u : 1u) << (3 - c);
+            }
+            row[x / 2] |= static_cast<HPDF_BYTE>(x % 2 == 0 ? nibble << 4 : nibble);
+        }
+    }
+    return out;
+}
+
+std::string ascii(const std::string& s) {
+    std::string out;
+    for (unsigned char c : s) out += (c >= 32 && c < 127) ? static_cast<char>(c) : '?';
+    return out;
+}
+
+}  // namespace
+
+std::string share_pdf(const std::vector<cv::Mat1b>& planes, const ShareLayout& l, const OutputProfile& profile,
+                      const std::string& label, int copies) {
+    if (planes.size() != 1 && planes.size() != 3) throw std::invalid_argument("a sheet has 1 or 3 planes");
+    const int k = l.dots_per_subpixel;
+    if (planes[0].cols * k != l.image_width_px || planes[0].rows * k != l.image_height_px)
+        throw std::invalid_argument("sheet does not match its layout");
+    PdfError err;
+    std::unique_ptr<std::remove_pointer_t<HPDF_Doc>, void (*)(HPDF_Doc)> pdf(HPDF_New(on_error, &err), HPDF_Free);
+    if (!pdf) throw std::runtime_error("libharu: cannot create a document");
+    HPDF_SetCompressionMode(pdf.get(), HPDF_COMP_ALL);
+    std::vector<HPDF_BYTE> bits = pack_cmyk(planes, k);
+    HPDF_Image image = HPDF_LoadRawImageFromMem(pdf.get(), bits.data(), l.image_width_px, l.image_height_px,
+                                                HPDF_CS_DEVICE_CMYK, 1);
+    // libharu has no setter; without this viewers and RIPs may smooth the dots away.
+    if (image) HPDF_Dict_AddBoolean(image, "Interpolate", HPDF_FALSE);
+    HPDF_Font font = HPDF_GetFont(pdf.get(), "Helvetica", nullptr);
+
+    const double pt = 72.0 / profile.dpi;  // one device pixel in points
+    const auto left = static_cast<HPDF_REAL>(l.image_left_px * pt);
+    const auto bottom = static_cast<HPDF_REAL>((l.page_height_px - l.image_top_px - l.image_height_px) * pt);
+    const auto width = static_cast<HPDF_REAL>(l.image_width_px * pt);
+    const auto height = static_cast<HPDF_REAL>(l.image_height_px * pt);
+    const HPDF_REAL gap = 6, mark = 12, target = 5;
+    for (int c = 1; c <= copies; ++c) {
+        HPDF_Page page = HPDF_AddPage(pdf.get());
+        HPDF_Page_SetWidth(page, static_cast<HPDF_REAL>(profile.page_width_pt));
+        HPDF_Page_SetHeight(page, static_cast<HPDF_REAL>(profile.page_height_pt));
+        HPDF_Page_DrawImage(page, image, left, bottom, width, height);
+        // Crop marks at the image corners, in black.
+        HPDF_Page_SetCMYKStroke(page, 0, 0, 0, 1);
+        HPDF_Page_SetLineWidth(page, 0.25f);
+        for (HPDF_REAL x : {left, left + width})
+            for (HPDF_REAL y : {bottom, bottom + height}) {
+                const HPDF_REAL sx = x == left ? -1.f : 1.f, sy = y == bottom ? -1.f : 1.f;
+                HPDF_Page_MoveTo(page, x + sx * gap, y);
+                HPDF_Page_LineTo(page, x + sx * (gap + mark), y);
+                HPDF_Page_MoveTo(page, x, y + sy * gap);
+                HPDF_Page_LineTo(page, x, y + sy * (gap + mark));
+            }
+        HPDF_Page_Stroke(page);
+        // Registration targets in all four inks, centred on the image's top, left and right
+        // edges, so that the sheets can be aligned on a light table.
+        HPDF_Page_SetCMYKStroke(page, 1, 1, 1, 1);
+        const HPDF_REAL off = gap + target + 2;
+        const HPDF_REAL cx = left + width / 2, cy = bottom + height / 2;
+        for (auto [x, y] : {std::pair<HPDF_REAL, HPDF_REAL>{cx, bottom + height + off}, {left - off, cy}, {left + width + off, cy}}) {
+            HPDF_Page_Circle(page, x, y, target);
+            HPDF_Page_MoveTo(page, x - target - 2, y);
+            HPDF_Page_LineTo(page, x + target + 2, y);
+            HPDF_Page_MoveTo(page, x, y - target - 2);
+            HPDF_Page_LineTo(page, x, y + target + 2);
+        }
+        HPDF_Page_Stroke(page);
+        // The label, below the image.
+        HPDF_Page_SetCMYKFill(page, 0, 0, 0, 1);
+        HPDF_Page_BeginText(page);
+        HPDF_Page_SetFontAndSize(page, font, 6);
+        const std::string text = ascii(label) + "   copy " + std::to_string(c) + "/" + std::to_string(copies) + "   " +
+                                 std::to_string(profile.dpi) + " dpi, " + std::to_string(k) + " dot(s) per subpixel";
+        HPDF_Page_TextOut(page, left, bottom - gap - 8, text.c_str());
+        HPDF_Page_EndText(page);
+    }
+    HPDF_SaveToStream(pdf.get());
+    std::string out(HPDF_GetStreamSize(pdf.get()), '\0');
+    HPDF_UINT32 size = static_cast<HPDF_UINT32>(out.size());
+    HPDF_ResetStream(pdf.get());
+    HPDF_ReadFromStream(pdf.get(), reinterpret_cast<HPDF_BYTE*>(out.data()), &size);
+    if (err.code) throw std::runtime_error("libharu error " + std::to_string(err.code) + " (detail " + std::to_string(err.detail) + ")");
+    out.resize(size);
+    return out;
+}
+
+}  // namespace tessera::print

@@ -3,10 +3,12 @@
 namespace tessera::cli {
 
 int run_command(const Args& args);
+int analyze_command(const Args& args);
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> list = {
         {"run", "run every section of a job file", run_command},
+        {"analyze", "spectral and spacing analysis of a samples CSV", analyze_command},
     };
     return list;
 }

@@ -76,9 +76,10 @@ RadialProfile radial_profile(const Spectrum& s, double bin) {
     const auto rings = static_cast<std::size_t>(std::floor(f_max / bin));
     std::vector<double> sum(rings, 0), sum2(rings, 0);
     std::vector<std::size_t> n(rings, 0);
-    for (int ky = -s.half; ky <= s.half; ++ky)
+    // Half of the plane: P(-k) = P(k), and counting both would halve the variance.
+    for (int ky = 0; ky <= s.half; ++ky)
         for (int kx = -s.half; kx <= s.half; ++kx) {
-            if (kx == 0 && ky == 0) continue;
+            if (ky == 0 && kx <= 0) continue;
             const auto r = static_cast<std::size_t>(radial(s, kx, ky) / bin);
             if (r >= rings) continue;
             const double p = s.at(kx, ky);
@@ -90,7 +91,7 @@ RadialProfile radial_profile(const Spectrum& s, double bin) {
         out.samples.push_back(n[r]);
         const double mean = n[r] ? sum[r] / n[r] : NAN;
         out.mean.push_back(mean);
-        if (n[r] < 2 || !(mean > 0)) {
+        if (n[r] < 4 || !(mean > 0)) {
             out.anisotropy_db.push_back(NAN);
         } else {
             const double var = (sum2[r] - n[r] * mean * mean) / (n[r] - 1);

@@ -35,8 +35,8 @@ double density_frequency(std::size_t count, double width, double height);
 struct RadialProfile {
     std::vector<double> freq;           // ring centre, in units of the density frequency
     std::vector<double> mean;           // mean power in the ring
-    std::vector<double> anisotropy_db;  // NaN for rings with fewer than 2 frequencies
-    std::vector<std::size_t> samples;   // frequencies in the ring
+    std::vector<double> anisotropy_db;  // NaN for rings with fewer than 4 distinct frequencies
+    std::vector<std::size_t> samples;   // distinct frequencies in the ring (k and -k count once)
 };
 RadialProfile radial_profile(const Spectrum& s, double bin = 0.1);
 

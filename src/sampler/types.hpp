@@ -19,12 +19,13 @@ struct ClassParams {
     double range_deg = 0;     // Range: full width of the range
 };
 
-// The tile, in mm, with its origin at the lower-left corner; toroidal = tileable.
+// The tile [0, width) x [0, height), in mm; toroidal = tileable. The sampler does not
+// care which way y points (the job and print modules use y down).
 struct Domain { double width = 0, height = 0; bool toroidal = true; };
 
 // One placed element: centre p in [0, width) x [0, height), its class (index into the
-// class list), the angle of its local x axis (counter-clockwise, radians) and its raw
-// proxy semi-axes (without spacing).
+// class list), the direction of its local x axis, (cos angle, sin angle) in the domain's
+// coordinates (radians), and its raw proxy semi-axes (without spacing).
 struct Sample {
     Vec2 p;
     int cls = 0;

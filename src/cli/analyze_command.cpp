@@ -1,0 +1,162 @@
+// `tessera analyze SAMPLES.csv [--size W,H] [--out DIR] [--json]`: spectral and spacing
+// analysis of a samples CSV (counts per class, spacing, proxy overlaps, radial power
+// spectrum and low-frequency energy against white noise; optionally a spectrum PNG).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cli/options.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "sampler/analysis.hpp"
+#include "sampler/samples_csv.hpp"
+
+namespace tessera::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using sampler::Analysis;
+using sampler::SetStats;
+
+// "W,H" in mm, both positive and finite.
+sampler::Domain parse_size(const std::string& text) {
+    double w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%lf,%lf%c", &w, &h, &tail) != 2 || !(w > 0) || !(h > 0) || !std::isfinite(w) ||
+        !std::isfinite(h))
+        throw Error("--size must be W,H: the tile's width and height in mm, both positive (got '" + text + "')");
+    return {w, h, true};
+}
+
+// Without --size: the points' bounding box, moved to the origin, analysed without wrap.
+sampler::Domain bounding_box(std::vector<sampler::Sample>& samples, const std::string& file) {
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    for (const auto& s : samples)
+        x0 = std::min(x0, s.p.x), y0 = std::min(y0, s.p.y), x1 = std::max(x1, s.p.x), y1 = std::max(y1, s.p.y);
+    if (!(x1 > x0) || !(y1 > y0)) throw Error("the points' bounding box is empty: give the tile with --size W,H", {file});
+    for (auto& s : samples) s.p.x -= x0, s.p.y -= y0;
+    return {x1 - x0, y1 - y0, false};
+}
+
+std::string num(double v) {
+    if (!std::isfinite(v)) return "null";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+std::string quoted(const std::string& s) {
+    std::string out = "\"";
+    for (const unsigned char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\', out += static_cast<char>(c);
+        } else if (c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out + "\"";
+}
+
+std::string stats_json(const SetStats& s) {
+    return "\"count\": " + std::to_string(s.count) + ", \"min_spacing_mm\": " + num(s.min_spacing_mm) +
+           ", \"nn_mean_normalized\": " + num(s.nn_mean_normalized) +
+           ", \"low_frequency_ratio\": " + num(s.low_frequency_ratio);
+}
+
+std::string to_json(const std::string& file, const Analysis& a, const std::string& png) {
+    std::ostringstream o;
+    o << "{\"file\": " << quoted(file) << ", \"tile_mm\": [" << num(a.domain.width) << ", " << num(a.domain.height)
+      << "], \"toroidal\": " << (a.domain.toroidal ? "true" : "false") << ", " << stats_json(a.all)
+      << ", \"overlapping_pairs\": " << a.overlapping_pairs << ", \"classes\": [";
+    for (std::size_t c = 0; c < a.classes.size(); ++c)
+        o << (c ? ", " : "") << "{\"class\": " << c << ", \"share\": "
+          << num(static_cast<double>(a.classes[c].count) / a.all.count) << ", " << stats_json(a.classes[c]) << "}";
+    o << "], \"radial_spectrum\": {\"frequency\": [";
+    for (std::size_t i = 0; i < a.radial.freq.size(); ++i) o << (i ? ", " : "") << num(a.radial.freq[i]);
+    o << "], \"power\": [";
+    for (std::size_t i = 0; i < a.radial.mean.size(); ++i) o << (i ? ", " : "") << num(a.radial.mean[i]);
+    o << "], \"anisotropy_db\": [";
+    for (std::size_t i = 0; i < a.radial.anisotropy_db.size(); ++i) o << (i ? ", " : "") << num(a.radial.anisotropy_db[i]);
+    o << "]}, \"spectrum_png\": " << (png.empty() ? "null" : quoted(png)) << "}\n";
+    return o.str();
+}
+
+void print_row(std::ostream& o, const std::string& name, const SetStats& s, double share) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  %-6s %8zu  %6.3f  %12.4f  %10.3f  %10.3f\n", name.c_str(), s.count, share,
+                  s.min_spacing_mm, s.nn_mean_normalized, s.low_frequency_ratio);
+    o << buf;
+}
+
+void print_text(std::ostream& o, const std::string& file, const Analysis& a, const std::string& png) {
+    o << file << ": " << a.all.count << " samples in " << a.domain.width << " x " << a.domain.height << " mm"
+      << (a.domain.toroidal ? " (toroidal tile)" : " (bounding box, no wrap)") << "\n";
+    o << "  set       count   share  min spacing mm  nn mean/norm  low-freq power\n";
+    print_row(o, "all", a.all, 1.0);
+    for (std::size_t c = 0; c < a.classes.size(); ++c)
+        print_row(o, "class " + std::to_string(c), a.classes[c], static_cast<double>(a.classes[c].count) / a.all.count);
+    o << "  overlapping proxy pairs (> 1e-6 mm): " << a.overlapping_pairs << "\n";
+    o << "  (nn mean/norm: 0.5 for white noise, ~0.75-0.9 for blue noise; low-freq power: 1 for white noise)\n";
+    o << "radial power spectrum of all samples (frequency in units of sqrt(count / area)):\n";
+    o << "  frequency  power  anisotropy dB\n";
+    for (std::size_t i = 0; i < a.radial.freq.size(); ++i) {
+        if (!(a.radial.samples[i] > 0)) continue;  // no frequency of the tile falls in this ring
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "  %9.3f  %5.2f  %6.2f\n", a.radial.freq[i], a.radial.mean[i], a.radial.anisotropy_db[i]);
+        o << buf;
+    }
+    if (!png.empty()) o << "spectrum image: " << png << "\n";
+}
+
+}  // namespace
+
+int analyze_command(const Args& args) {
+    po::options_description desc("Options");
+    std::string file, out_dir, size;
+    desc.add_options()("samples", po::value(&file)->required(), "samples CSV (x_mm,y_mm,class,angle_deg,a_mm,b_mm)")(
+        "size", po::value(&size),
+        "W,H: the tile in mm; the set is analysed with wrap-around (default: the points' bounding box, no wrap)")(
+        "out", po::value(&out_dir), "write the periodogram as DIR/<name>.spectrum.png")(
+        "json", "print one JSON object instead of the table");
+    po::positional_options_description pos;
+    pos.add("samples", 1);
+    po::variables_map vm;
+    if (!parse_options(args, "tessera analyze SAMPLES.csv [--size W,H] [--out DIR] [--json]", desc, pos, vm)) return 0;
+
+    std::vector<int> lines;
+    std::vector<sampler::Sample> samples = sampler::read_samples_csv(file, &lines);
+    sampler::Domain domain;
+    if (vm.count("size")) {
+        domain = parse_size(size);
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            const auto& p = samples[i].p;
+            if (p.x < 0 || p.y < 0 || p.x > domain.width || p.y > domain.height)
+                throw Error("the sample at (" + num(p.x) + ", " + num(p.y) + ") lies outside the " + num(domain.width) +
+                                " x " + num(domain.height) + " mm tile given by --size",
+                            {file, lines[i]});
+        }
+    } else {
+        domain = bounding_box(samples, file);
+    }
+    const Analysis a = sampler::analyze_samples(samples, domain);
+
+    std::string png;
+    if (!out_dir.empty()) {
+        const fs::path target = fs::path(out_dir) / (fs::path(file).stem().string() + ".spectrum.png");
+        write_file_atomic(target, sampler::spectrum_png(a.spectrum));
+        png = target.string();
+    }
+    if (vm.count("json"))
+        std::cout << to_json(file, a, png);
+    else
+        print_text(std::cout, file, a, png);
+    return 0;
+}
+
+}  // namespace tessera::cli

@@ -1,0 +1,53 @@
+// Analysis of a sample set: per-class counts, nearest-neighbour spacing, overlap check,
+// periodogram, radial power and low-frequency energy (see spectrum.hpp, spacing.hpp).
+#include "sampler/analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "sampler/overlap.hpp"
+#include "sampler/spacing.hpp"
+
+namespace tessera::sampler {
+
+// spectrum: the set's periodogram if already computed (to at least 0.6 of the density frequency).
+static SetStats stats(const std::vector<Vec2>& p, const Domain& d, int max_half, const Spectrum* spectrum = nullptr) {
+    SetStats s;
+    s.count = p.size();
+    if (p.size() < 2) return s;
+    const SpacingStats sp = spacing_stats(p, d.width, d.height, d.toroidal);
+    s.min_spacing_mm = sp.min;
+    s.nn_mean_normalized = sp.normalized_mean;
+    // Frequencies up to 0.6 of the density frequency are enough for the ratio's cutoff 0.5.
+    const Spectrum own = spectrum ? Spectrum{} : periodogram(p, d.width, d.height,
+                                                              spectrum_half(p.size(), d.width, d.height, 0.6, max_half));
+    try {
+        s.low_frequency_ratio = low_frequency_ratio(spectrum ? *spectrum : own);
+    } catch (const Error&) {
+        // Too few points for any frequency below the cutoff: the ratio stays undefined.
+    }
+    return s;
+}
+
+Analysis analyze_samples(const std::vector<Sample>& samples, const Domain& domain, int max_half) {
+    if (samples.empty()) throw Error("no samples to analyse");
+    if (!(domain.width > 0) || !(domain.height > 0)) throw Error("the tile must have a positive width and height");
+    Analysis a;
+    a.domain = domain;
+    std::vector<Vec2> all;
+    int classes = 0;
+    for (const auto& s : samples) all.push_back(s.p), classes = std::max(classes, s.cls + 1);
+    std::vector<std::vector<Vec2>> per(classes);
+    for (const auto& s : samples) per[s.cls].push_back(s.p);
+    // The union's spectrum as far as twice the density frequency, for the radial plot.
+    a.spectrum = periodogram(all, domain.width, domain.height,
+                             spectrum_half(all.size(), domain.width, domain.height, 2.0, max_half));
+    a.radial = radial_profile(a.spectrum, 0.05);
+    a.all = stats(all, domain, max_half, &a.spectrum);
+    for (const auto& p : per) a.classes.push_back(stats(p, domain, max_half));
+    a.overlapping_pairs = count_overlapping_pairs(samples, domain);
+    return a;
+}
+
+}  // namespace tessera::sampler

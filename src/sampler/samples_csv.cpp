@@ -1,0 +1,94 @@
+// Samples CSV reader (the format of design.md's export_samples).
+#include "sampler/samples_csv.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace tessera::sampler {
+
+static constexpr std::string_view kHeader = "x_mm,y_mm,class,angle_deg,a_mm,b_mm";
+static constexpr const char* kNames[6] = {"x_mm", "y_mm", "class", "angle_deg", "a_mm", "b_mm"};
+
+// A whole field as a finite double, or an error at its position.
+static double number(std::string_view field, const std::string& file, int line, int column, const char* name) {
+    const std::string s(field);
+    char* end = nullptr;
+    errno = 0;
+    const double v = s.empty() ? NAN : std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
+        throw Error(std::string(name) + " = '" + s + "' is not a finite number", {file, line, column});
+    return v;
+}
+
+std::vector<Sample> parse_samples_csv(std::string_view text, const std::string& file, std::vector<int>* lines) {
+    std::vector<Sample> out;
+    bool header_seen = false;
+    int line_no = 0;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view line = text.substr(pos, end - pos);
+        pos = end + 1;
+        ++line_no;
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
+        if (!header_seen) {
+            if (line != kHeader)
+                throw Error("expected the header '" + std::string(kHeader) + "'", {file, line_no, 1});
+            header_seen = true;
+            continue;
+        }
+        std::string_view fields[6];
+        int starts[6] = {};
+        int count = 0;
+        std::size_t from = 0;
+        for (;;) {
+            const std::size_t comma = line.find(',', from);
+            const std::size_t stop = comma == std::string_view::npos ? line.size() : comma;
+            if (count == 6) throw Error("more than 6 fields", {file, line_no, static_cast<int>(from) + 1});
+            fields[count] = line.substr(from, stop - from);
+            starts[count++] = static_cast<int>(from) + 1;
+            if (comma == std::string_view::npos) break;
+            from = comma + 1;
+        }
+        if (count < 6)
+            throw Error("expected 6 fields (" + std::string(kHeader) + "), found " + std::to_string(count),
+                        {file, line_no, static_cast<int>(line.size()) + 1});
+        double v[6];
+        for (int i = 0; i < 6; ++i) v[i] = number(fields[i], file, line_no, starts[i], kNames[i]);
+        if (v[2] < 0 || v[2] != std::floor(v[2]) || v[2] > 1e6)
+            throw Error("class must be a whole number from 0", {file, line_no, starts[2]});
+        for (int i : {4, 5})
+            if (!(v[i] > 0)) throw Error(std::string(kNames[i]) + " must be positive", {file, line_no, starts[i]});
+        Sample s;
+        s.p = {v[0], v[1]};
+        s.cls = static_cast<int>(v[2]);
+        s.angle_rad = v[3] * M_PI / 180;
+        s.a = v[4], s.b = v[5];
+        out.push_back(s);
+        if (lines) lines->push_back(line_no);
+    }
+    if (!header_seen) throw Error("empty file: expected the header '" + std::string(kHeader) + "'", {file, 1, 1});
+    if (out.empty()) throw Error("no samples after the header", {file, line_no});
+    return out;
+}
+
+std::vector<Sample> read_samples_csv(const std::string& path, std::vector<int>* lines) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw Error("no such samples file", {path});
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw Error("cannot read the samples file", {path});
+    std::ostringstream s;
+    s << f.rdbuf();
+    if (f.bad()) throw Error("cannot read the samples file", {path});
+    return parse_samples_csv(s.str(), path, lines);
+}
+
+}  // namespace tessera::sampler

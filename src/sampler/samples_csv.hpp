@@ -1,0 +1,22 @@
+// Reading the samples CSV of a tile (design.md: header x_mm,y_mm,class,angle_deg,a_mm,b_mm,
+// one row per placed element; the job's export_samples writes it).
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sampler/types.hpp"
+
+namespace tessera::sampler {
+
+// Parses the CSV text; file names the source in errors. Throws tessera::Error with
+// FILE:LINE:COL on a wrong header, a row without six fields, a field that is not a
+// finite number, a negative or fractional class, a semi-axis <= 0, or no rows at all.
+// Blank lines and a trailing \r (CRLF files) are accepted.
+// lines, if given, receives the 1-based line number of each sample (for later errors).
+std::vector<Sample> parse_samples_csv(std::string_view text, const std::string& file, std::vector<int>* lines = nullptr);
+
+// Reads and parses a file; a missing or unreadable file is a tessera::Error too.
+std::vector<Sample> read_samples_csv(const std::string& path, std::vector<int>* lines = nullptr);
+
+}  // namespace tessera::sampler

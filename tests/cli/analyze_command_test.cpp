@@ -1,0 +1,103 @@
+// `tessera analyze`, run as a user would.
+#include <catch2/catch.hpp>
+
+#include <regex>
+
+#include "core/rng.hpp"
+#include "job/samples_csv.hpp"
+#include "sampler/sampler.hpp"
+#include "support.hpp"
+
+using namespace tessera;
+
+// The number after "key": at the top level of the JSON text (the first occurrence).
+static double json_number(const std::string& json, const std::string& key) {
+    std::smatch m;
+    const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
+    REQUIRE(std::regex_search(json, m, re));
+    return std::stod(m[1]);
+}
+
+static std::string quote(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+TEST_CASE("analyze reports counts, spacing, overlaps and blue-noise spectrum as one JSON object", "[cli][analyze]") {
+    std::vector<sampler::ClassParams> classes(3);
+    classes[0].a = classes[0].b = 2, classes[0].ratio = 1;
+    classes[1].a = 2, classes[1].b = 1, classes[1].ratio = 2, classes[1].orientation = sampler::Orientation::Random;
+    classes[2].a = classes[2].b = 1, classes[2].ratio = 3;
+    Rng rng(5);
+    const auto samples = sampler::sample({150, 100, true}, classes, rng);
+    test::TempDir dir;
+    const auto csv = dir.path / "tile.samples.csv";
+    test::write_file(csv, job::samples_csv(samples));
+
+    const auto r = test::tessera("analyze " + quote(csv) + " --size 150,100 --json --out " + quote(dir.path / "out"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.empty());
+    REQUIRE(r.out.size() > 2);
+    CHECK(r.out.front() == '{');
+    CHECK(r.out.substr(r.out.size() - 2) == "}\n");
+    CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+    CHECK(json_number(r.out, "count") == samples.size());
+    CHECK(json_number(r.out, "overlapping_pairs") == 0);
+    CHECK(json_number(r.out, "low_frequency_ratio") < 0.3);  // white noise: 1
+    CHECK(json_number(r.out, "nn_mean_normalized") > 0.7);   // white noise: 0.5
+    CHECK(json_number(r.out, "min_spacing_mm") >= 2 - 1e-9);  // two unit circles touch at 2 mm
+    CHECK(r.out.find("\"toroidal\": true") != std::string::npos);
+    CHECK(r.out.find("\"class\": 2") != std::string::npos);
+    const std::string png = test::read_file(dir.path / "out" / "tile.samples.spectrum.png");
+    CHECK(png.substr(1, 3) == "PNG");
+
+    const auto text = test::tessera("analyze " + quote(csv) + " --size 150,100");
+    CHECK(text.exit_code == 0);
+    CHECK(text.out.find("overlapping proxy pairs (> 1e-6 mm): 0") != std::string::npos);
+    CHECK(text.out.find("radial power spectrum") != std::string::npos);
+}
+
+TEST_CASE("analyze counts overlapping proxies across the tile's edges", "[cli][analyze]") {
+    test::TempDir dir;
+    const auto csv = dir.path / "s.csv";
+    // Circles of radius 1 at x = 0.5 and x = 9.2: 1.3 mm apart across the left/right edge.
+    test::write_file(csv, "x_mm,y_mm,class,angle_deg,a_mm,b_mm\n0.5,5,0,0,1,1\n9.2,5,0,0,1,1\n5,1,1,0,1,1\n");
+    const auto wrapped = test::tessera("analyze " + quote(csv) + " --size 10,10 --json");
+    REQUIRE(wrapped.exit_code == 0);
+    CHECK(json_number(wrapped.out, "overlapping_pairs") == 1);
+    CHECK(json_number(wrapped.out, "min_spacing_mm") == Approx(1.3));
+    // Without --size: the bounding box, no wrap.
+    const auto flat = test::tessera("analyze " + quote(csv) + " --json");
+    REQUIRE(flat.exit_code == 0);
+    CHECK(flat.out.find("\"toroidal\": false") != std::string::npos);
+    CHECK(json_number(flat.out, "overlapping_pairs") == 0);
+}
+
+TEST_CASE("analyze rejects bad input with exit code 2 and a positioned message", "[cli][analyze]") {
+    test::TempDir dir;
+    const auto bad = dir.path / "bad.csv";
+    test::write_file(bad, "x_mm,y_mm,class,angle_deg,a_mm,b_mm\n1,2,0,0,1,1\n3,four,0,0,1,1\n");
+    auto r = test::tessera("analyze " + quote(bad) + " --json --out " + quote(dir.path / "out"));
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err == bad.string() + ":3:3: y_mm = 'four' is not a finite number\n");
+    CHECK_FALSE(std::filesystem::exists(dir.path / "out"));
+
+    const auto header = dir.path / "header.csv";
+    test::write_file(header, "x,y\n");
+    r = test::tessera("analyze " + quote(header));
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind(header.string() + ":1:1: expected the header", 0) == 0);
+
+    const auto good = dir.path / "good.csv";
+    test::write_file(good, "x_mm,y_mm,class,angle_deg,a_mm,b_mm\n1,2,0,0,1,1\n30,2,0,0,1,1\n");
+    r = test::tessera("analyze " + quote(good) + " --size 20,20");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind(good.string() + ":3: the sample at (30, 2) lies outside", 0) == 0);
+    CHECK(test::tessera("analyze " + quote(good) + " --size 20").exit_code == 2);
+    CHECK(test::tessera("analyze " + quote(good) + " --size -1,5").exit_code == 2);
+    CHECK(test::tessera("analyze " + quote(dir.path / "missing.csv")).exit_code == 2);
+    CHECK(test::tessera("analyze").exit_code == 2);
+    CHECK(test::tessera("analyze " + quote(good) + " --bogus").exit_code == 2);
+    const auto help = test::tessera("analyze --help");
+    CHECK(help.exit_code == 0);
+    CHECK(help.out.find("--size") != std::string::npos);
+}

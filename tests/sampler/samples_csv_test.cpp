@@ -1,0 +1,49 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "sampler/samples_csv.hpp"
+
+using namespace tessera::sampler;
+
+static std::string error_of(const std::string& text) {
+    try {
+        parse_samples_csv(text, "s.csv");
+    } catch (const tessera::Error& e) {
+        return e.formatted();
+    }
+    return "";
+}
+
+TEST_CASE("samples CSV rows parse into samples", "[sampler][csv]") {
+    std::vector<int> lines;
+    const auto s = parse_samples_csv(
+        "x_mm,y_mm,class,angle_deg,a_mm,b_mm\r\n1.5,2,0,90,3,1\r\n\n0.25,1e1,2,-45,0.5,0.5\n", "s.csv", &lines);
+    REQUIRE(s.size() == 2);
+    CHECK(s[0].p.x == 1.5);
+    CHECK(s[0].p.y == 2);
+    CHECK(s[0].cls == 0);
+    CHECK(s[0].angle_rad == Approx(M_PI / 2));
+    CHECK(s[0].a == 3);
+    CHECK(s[0].b == 1);
+    CHECK(s[1].p.y == 10);
+    CHECK(s[1].cls == 2);
+    CHECK(lines == std::vector<int>{2, 4});
+}
+
+TEST_CASE("bad samples CSVs are positioned errors", "[sampler][csv]") {
+    const std::string h = "x_mm,y_mm,class,angle_deg,a_mm,b_mm\n";
+    CHECK(error_of("") == "s.csv:1:1: empty file: expected the header 'x_mm,y_mm,class,angle_deg,a_mm,b_mm'");
+    CHECK(error_of("x,y\n1,2\n") == "s.csv:1:1: expected the header 'x_mm,y_mm,class,angle_deg,a_mm,b_mm'");
+    CHECK(error_of(h) == "s.csv:1: no samples after the header");
+    CHECK(error_of(h + "1,2,0,0,1,1\n1,zz,0,0,1,1\n") == "s.csv:3:3: y_mm = 'zz' is not a finite number");
+    CHECK(error_of(h + "1,2,0,0,1\n") == "s.csv:2:10: expected 6 fields (x_mm,y_mm,class,angle_deg,a_mm,b_mm), found 5");
+    CHECK(error_of(h + "1,2,0,0,1,1,7\n") == "s.csv:2:13: more than 6 fields");
+    CHECK(error_of(h + "1,2,1.5,0,1,1\n") == "s.csv:2:5: class must be a whole number from 0");
+    CHECK(error_of(h + "1,2,-1,0,1,1\n") == "s.csv:2:5: class must be a whole number from 0");
+    CHECK(error_of(h + "1,2,0,0,0,1\n") == "s.csv:2:9: a_mm must be positive");
+    CHECK(error_of(h + "1,2,0,0,1,nan\n") == "s.csv:2:11: b_mm = 'nan' is not a finite number");
+    CHECK(error_of(h + "1,,0,0,1,1\n") == "s.csv:2:3: y_mm = '' is not a finite number");
+    CHECK_THROWS_AS(read_samples_csv("/nonexistent/s.csv"), tessera::Error);
+}

@@ -129,28 +129,67 @@ TEST_CASE("orientation: fixed, random, and range", "[sampler][orientation]") {
     CHECK(count_overlapping_pairs(random, d) == 0);
 }
 
+// Brute force, independent of the sampler's grid: every pair and every sample with
+// itself, through each of the 8 neighbouring images of the tile (and the tile itself);
+// proxies shrunk by 0.5e-6 mm each, so a pair "overlaps" when it does by more than 1e-6 mm.
+static int brute_force_overlaps(const std::vector<Sample>& s, const Domain& d) {
+    int n = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t j = i; j < s.size(); ++j)
+            for (int v = -1; v <= 1; ++v)
+                for (int u = -1; u <= 1; ++u) {
+                    if (i == j && u == 0 && v == 0) continue;
+                    Sample p = s[i], q = s[j];
+                    p.a -= 0.5e-6, p.b -= 0.5e-6, q.a -= 0.5e-6, q.b -= 0.5e-6;
+                    n += proxies_overlap(p, q, {u * d.width, v * d.height});
+                }
+    return n;
+}
+
 TEST_CASE("toroidal conflicts are checked across every edge and corner", "[sampler][toroidal]") {
     // Elongated, randomly turned proxies in a tile only a few proxies wide, so many
     // samples sit at each edge and corner; none may overlap another's wrapped image.
     const std::vector<ClassParams> classes{ellipse(3, 1, 1, Orientation::Random), circle(1.2, 1),
                                            ellipse(2, 0.7, 1, Orientation::Fixed, 45)};
-    for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    const Domain d{25, 18, true};
+    int edge[4] = {}, corner[4] = {};  // left, right, bottom, top; the four corners
+    for (std::uint64_t seed = 0; seed < 12; ++seed) {
         Rng rng(seed);
-        const Domain d{25, 18, true};
         const auto s = sample(d, classes, rng);
+        CHECK(brute_force_overlaps(s, d) == 0);
         CHECK(count_overlapping_pairs(s, d) == 0);
-        // The tile is tileable: copies shifted by (±W, ±H) never overlap the original.
-        int near_corner = 0;
-        for (const auto& p : s)
-            near_corner += (std::min(p.p.x, d.width - p.p.x) < 3) && (std::min(p.p.y, d.height - p.p.y) < 3);
-        CHECK(near_corner > 0);
+        for (const auto& p : s) {
+            const bool l = p.p.x < 3, r = p.p.x > d.width - 3, b = p.p.y < 3, t = p.p.y > d.height - 3;
+            edge[0] += l, edge[1] += r, edge[2] += b, edge[3] += t;
+            corner[0] += l && b, corner[1] += r && b, corner[2] += l && t, corner[3] += r && t;
+        }
     }
+    for (int i = 0; i < 4; ++i) {
+        CHECK(edge[i] > 20);   // every edge and every corner was exercised
+        CHECK(corner[i] > 2);
+    }
+    // Without the wrap the same kind of set does overlap across the edges: the check bites.
+    Rng rng(3);
+    const Domain flat{25, 18, false};
+    int crossing = 0;
+    for (int k = 0; k < 5; ++k) crossing += brute_force_overlaps(sample(flat, classes, rng), d);
+    CHECK(crossing > 0);
     // A tile barely larger than the proxy: samples meet their own images.
-    Rng rng(9);
     const Domain tiny{7, 7, true};
     const auto s = sample(tiny, {ellipse(3, 1, 1, Orientation::Random)}, rng);
     CHECK(!s.empty());
-    CHECK(count_overlapping_pairs(s, tiny) == 0);
+    CHECK(brute_force_overlaps(s, tiny) == 0);
+}
+
+TEST_CASE("the overlap count agrees with brute force", "[sampler][toroidal]") {
+    // Random (non-sampled) ellipses, many overlapping, some across edges and corners.
+    Rng rng(17);
+    const Domain d{30, 20, true};
+    std::vector<Sample> s(60);
+    for (auto& x : s) x = {{rng.uniform(0, 30), rng.uniform(0, 20)}, 0, rng.uniform(0, 6.3), rng.uniform(0.3, 2), rng.uniform(0.3, 2)};
+    const int expected = brute_force_overlaps(s, d);
+    CHECK(expected > 10);
+    CHECK(count_overlapping_pairs(s, d) == static_cast<std::size_t>(expected));
 }
 
 TEST_CASE("a non-toroidal domain keeps centres inside and ignores the wrap", "[sampler]") {

@@ -60,6 +60,7 @@ struct Tables {
     std::vector<double> ratio;
     std::vector<double> a, b;                // raw semi-axes
     std::vector<double> fixed_c, fixed_s;    // direction of Fixed classes
+    std::vector<double> fixed_rad;           // their angle
     std::vector<std::uint8_t> circle;        // a == b
     std::vector<double> axis_a, axis_b;      // metric ellipse axes a', b' of a pair (symmetric)
     std::vector<double> inv_a2, inv_b2;      // 1 / a'^2, 1 / b'^2
@@ -87,6 +88,7 @@ Tables make_tables(const std::vector<ClassParams>& classes) {
         t.circle.push_back(c.a == c.b);
         t.fixed_c.push_back(std::cos(c.angle_deg * kPi / 180));
         t.fixed_s.push_back(std::sin(c.angle_deg * kPi / 180));
+        t.fixed_rad.push_back(c.angle_deg * kPi / 180);
     }
     // Half-extents of a box that holds an ellipse of class j with axes (ea, eb) at any
     // angle the class can take: its fixed box, else the circumscribed circle.
@@ -217,7 +219,7 @@ void Sampler::draw_direction(int cls, Trial& t) {
     switch (c.orientation) {
         case Orientation::Fixed:
             t.c = t_.fixed_c[cls], t.s = t_.fixed_s[cls];
-            t.angle = c.angle_deg * kPi / 180;
+            t.angle = t_.fixed_rad[cls];
             return;
         case Orientation::Random: {
             // A uniform direction from a point uniform in the unit disc: no trigonometry in

@@ -4,11 +4,13 @@ namespace tessera::cli {
 
 int run_command(const Args& args);
 int analyze_command(const Args& args);
+int palette_command(const Args& args);
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> list = {
         {"run", "run every section of a job file", run_command},
         {"analyze", "spectral and spacing analysis of a samples CSV", analyze_command},
+        {"palette", "rate, evaluate and train palette rating models", palette_command},
     };
     return list;
 }

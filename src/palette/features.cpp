@@ -31,7 +31,7 @@ std::array<std::string, kFeatureCount> make_names() {
     names[k++] = "hsvEntropy";
     for (const char* n :
          {"harmonyMean", "lightnessGradation", "hueGradation", "harmonyMin", "harmonyMax", "chromaGradation",
-          "adjacentDE00Mean", "adjacentDE00Min", "adjacentDE00Max", "pairLabDistMean", "pairLabDistMin",
+          "adjacentLabDistMean", "adjacentLabDistMin", "adjacentLabDistMax", "pairLabDistMean", "pairLabDistMin",
           "pairLabDistMax", "chromaMean", "chromaStdDev", "chromaMin", "chromaMax", "hueConcentration",
           "visibleFraction", "adjacentLightnessStepMean", "adjacentLightnessStepMax"})
         names[k++] = n;
@@ -44,19 +44,42 @@ const std::array<std::string, kFeatureCount>& feature_names() {
     return names;
 }
 
+namespace {
+
+// sRGB decoding of 8-bit values (every hex colour) by table: pow() dominates otherwise.
+struct DecodeTable {
+    std::array<double, 256> v;
+    DecodeTable() {
+        for (int i = 0; i < 256; ++i) v[i] = srgb_to_linear(i / 255.0);
+    }
+};
+
+double decode(double c) {
+    static const DecodeTable table;  // immutable after construction
+    const double k = c * 255;
+    const long i = std::lround(k);
+    return (i >= 0 && i <= 255 && std::fabs(k - i) < 1e-9) ? table.v[i] : srgb_to_linear(c);
+}
+
+}  // namespace
+
 PaletteCoords palette_coords(const Palette& p) {
     PaletteCoords c;
     c.n = p.size;
     for (int i = 0; i < p.size; ++i) {
         const Rgb& x = p[i];
         c.rgb[i] = {x.r, x.g, x.b};
-        const Lab lab = rgb_to_lab(x);
+        const Lab lab = xyz_to_lab(linear_rgb_to_xyz({decode(x.r), decode(x.g), decode(x.b)}));
         c.cielab[i] = lab;
-        c.lch[i] = lab_to_lch(lab);
+        const double chroma = std::sqrt(lab.a * lab.a + lab.b * lab.b);
+        double h = std::atan2(lab.b, lab.a) / kDeg;
+        if (h < 0) h += 360;
+        c.lch[i] = {lab.L, chroma, h};
         c.lab[i] = {lab.L / 100, lab.a / 128, lab.b / 128};
-        const Hsv h = rgb_to_hsv(x);
-        c.hsv[i] = {h.h / 360, h.s, h.v};
-        c.chsv[i] = {h.s * std::cos(h.h * kDeg), -h.s * std::sin(h.h * kDeg), h.v};
+        const Hsv hsv = rgb_to_hsv(x);
+        c.hsv[i] = {hsv.h / 360, hsv.s, hsv.v};
+        const double hr = hsv.h * kDeg;
+        c.chsv[i] = {hsv.s * std::cos(hr), -hsv.s * std::sin(hr), hsv.v};
     }
     return c;
 }
@@ -80,12 +103,12 @@ void extract_features(const PaletteCoords& c, const HueStatistics& hue, double* 
 
     // Harmony over all pairs (a single colour is paired with itself).
     double hsy[kMaxPaletteSize];
-    for (int i = 0; i < n; ++i) hsy[i] = ou_luo_hue_term(c.lch[i].L, c.lch[i].C, c.lch[i].h);
+    for (int i = 0; i < n; ++i) hsy[i] = ou_luo_hue_term(c.cielab[i], c.lch[i].C, c.lch[i].h);
     double ch_sum = 0, ch_min = 0, ch_max = 0, dist_sum = 0, dist_min = 0, dist_max = 0;
     int pairs = 0;
     for (int i = 0; i < n; ++i)
         for (int j = (n == 1 ? i : i + 1); j < n; ++j) {
-            const double ch = ou_luo_harmony(c.cielab[i], hsy[i], c.cielab[j], hsy[j]);
+            const double ch = ou_luo_harmony(c.cielab[i], c.lch[i].C, hsy[i], c.cielab[j], c.lch[j].C, hsy[j]);
             const Lab &a = c.cielab[i], &b = c.cielab[j];
             const double dist = std::sqrt((a.L - b.L) * (a.L - b.L) + (a.a - b.a) * (a.a - b.a) + (a.b - b.b) * (a.b - b.b)) / 100;
             ch_sum += ch;
@@ -111,7 +134,8 @@ void extract_features(const PaletteCoords& c, const HueStatistics& hue, double* 
     *f++ = gradation_r2(C, n);
     double de_sum = 0, de_min = 0, de_max = 0, dl_sum = 0, dl_max = 0;
     for (int i = 0; i + 1 < n; ++i) {
-        const double de = ciede2000(c.cielab[i], c.cielab[i + 1]) / 100;
+        const Lab &a = c.cielab[i], &b = c.cielab[i + 1];
+        const double de = std::sqrt((a.L - b.L) * (a.L - b.L) + (a.a - b.a) * (a.a - b.a) + (a.b - b.b) * (a.b - b.b)) / 100;
         const double dl = std::fabs(L[i + 1] - L[i]) / 100;
         de_sum += de;
         de_min = i ? std::min(de_min, de) : de;
@@ -132,8 +156,8 @@ void extract_features(const PaletteCoords& c, const HueStatistics& hue, double* 
         c_sum += C[i];
         c_min = std::min(c_min, C[i]);
         c_max = std::max(c_max, C[i]);
-        vx += C[i] * std::cos(H[i] * kDeg);
-        vy += C[i] * std::sin(H[i] * kDeg);
+        vx += c.cielab[i].a;  // C cos h
+        vy += c.cielab[i].b;  // C sin h
         vis += (c.hsv[i][1] >= kVisibleSatVal && c.hsv[i][2] >= kVisibleSatVal);
     }
     const double c_mean = c_sum / n;
@@ -143,7 +167,7 @@ void extract_features(const PaletteCoords& c, const HueStatistics& hue, double* 
     *f++ = n > 1 ? std::sqrt(c_ss / (n - 1)) / 100 : 0.0;
     *f++ = c_min / 100;
     *f++ = c_max / 100;
-    *f++ = c_sum > 1e-9 ? std::hypot(vx, vy) / c_sum : 0.0;
+    *f++ = c_sum > 1e-9 ? std::sqrt(vx * vx + vy * vy) / c_sum : 0.0;
     *f++ = static_cast<double>(vis) / n;
     *f++ = dl_sum / steps;
     *f++ = dl_max;

@@ -9,7 +9,7 @@
 //   CH  118      mean Ou–Luo harmony over all pairs of colours (harmony.hpp)
 //   Grads 119,120 lightness and hue gradation R^2 (gradation.hpp)
 // Indices 121.. are additions of this implementation, also independent of the palette size:
-// harmony min/max, chroma gradation, ΔE00 between neighbours, CIELAB distances between all
+// harmony min/max, chroma gradation, CIELAB distances between neighbours and between all
 // pairs, LCh chroma statistics, chroma-weighted hue concentration, the fraction of visible
 // colours and lightness steps between neighbours.
 //
@@ -38,7 +38,7 @@ const std::array<std::string, kFeatureCount>& feature_names();
 struct PaletteCoords {
     int n = 0;
     std::array<Point3, kMaxPaletteSize> rgb{}, lab{}, hsv{}, chsv{};
-    std::array<Lab, kMaxPaletteSize> cielab{};  // unscaled CIELAB (harmony, ΔE00)
+    std::array<Lab, kMaxPaletteSize> cielab{};  // unscaled CIELAB (harmony, distances)
     std::array<Lch, kMaxPaletteSize> lch{};
 };
 

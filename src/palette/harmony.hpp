@@ -9,9 +9,12 @@ namespace tessera::palette {
 
 // The single-colour part of the hue term, H_SY, from CIELAB lightness, chroma, hue (degrees).
 double ou_luo_hue_term(double L, double C, double h_deg);
+// The same from CIELAB L*, a*, b* and the hue in degrees (atan2(b, a), precomputed): no
+// trigonometric call, since sin and cos of the hue are b/C and a/C.
+double ou_luo_hue_term(const Lab& lab, double C, double h_deg);
 
-// CH for two colours, given their CIELAB coordinates and their precomputed H_SY.
-double ou_luo_harmony(const Lab& x, double hsy_x, const Lab& y, double hsy_y);
+// CH for two colours, given their CIELAB coordinates, chroma and precomputed H_SY.
+double ou_luo_harmony(const Lab& x, double chroma_x, double hsy_x, const Lab& y, double chroma_y, double hsy_y);
 
 // CH for two colours.
 double ou_luo_harmony(const Lab& x, const Lab& y);

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace tessera::palette {
 
@@ -10,29 +12,34 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kLogFloor = 1e-6;
 
-// Circular Gaussian kernel over bin offsets, normalised to sum 1.
-std::vector<double> circular_kernel(double sigma) {
-    std::vector<double> k(kHueBins);
+// Circular Gaussian kernel over bin offsets -radius..radius (4 sigma), normalised to sum 1.
+struct Kernel {
+    int radius;
+    std::vector<double> w;  // w[d + radius]
+};
+
+Kernel circular_kernel(double sigma) {
+    Kernel k;
+    k.radius = std::min(kHueBins / 2 - 1, static_cast<int>(std::ceil(4 * sigma)));
     double sum = 0;
-    for (int d = 0; d < kHueBins; ++d) {
-        const double off = std::min(d, kHueBins - d);
-        k[d] = std::exp(-0.5 * off * off / (sigma * sigma));
-        sum += k[d];
+    for (int d = -k.radius; d <= k.radius; ++d) {
+        k.w.push_back(std::exp(-0.5 * d * d / (sigma * sigma)));
+        sum += k.w.back();
     }
-    for (double& v : k) v /= sum;
+    for (double& v : k.w) v /= sum;
     return k;
 }
 
-std::vector<double> smooth_1d(const std::vector<double>& x, const std::vector<double>& k) {
+std::vector<double> smooth_1d(const std::vector<double>& x, const Kernel& k) {
     std::vector<double> y(kHueBins, 0.0);
     for (int i = 0; i < kHueBins; ++i)
         if (x[i] != 0)
-            for (int d = 0; d < kHueBins; ++d) y[(i + d) % kHueBins] += x[i] * k[d];
+            for (int d = -k.radius; d <= k.radius; ++d) y[(i + d + kHueBins) % kHueBins] += x[i] * k.w[d + k.radius];
     return y;
 }
 
 // Separable smoothing of a kHueBins^2 table, normalised to sum 1.
-std::vector<float> smooth_2d(const std::vector<double>& t, const std::vector<double>& k) {
+std::vector<float> smooth_2d(const std::vector<double>& t, const Kernel& k) {
     std::vector<double> rows(t.size()), out(t.size());
     std::vector<double> line(kHueBins);
     for (int r = 0; r < kHueBins; ++r) {
@@ -139,27 +146,53 @@ HueStatistics estimate_hue_statistics(const std::vector<Palette>& palettes, doub
     return s;
 }
 
+namespace {
+
+// Natural log for x > 0 without a libm call, so that the 360-bin loop vectorises:
+// x = m 2^e with m in [sqrt(1/2), sqrt(2)), log m = 2 atanh(s), s = (m-1)/(m+1), |s| < 0.172,
+// by its series to s^11 (relative error below 1e-9, far below what the entropy needs).
+inline double fast_log(double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    std::int64_t e = static_cast<std::int64_t>((bits >> 52) & 0x7FF) - 1023;
+    bits = (bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull;  // m in [1, 2)
+    double m;
+    std::memcpy(&m, &bits, sizeof m);
+    const bool high = m > 1.4142135623730951;
+    m = high ? m * 0.5 : m;
+    e += high;
+    const double s = (m - 1) / (m + 1), s2 = s * s;
+    const double series = s * (2 + s2 * (2.0 / 3 + s2 * (2.0 / 5 + s2 * (2.0 / 7 + s2 * (2.0 / 9 + s2 * (2.0 / 11))))));
+    return static_cast<double>(e) * 0.6931471805599453 + series;
+}
+
+}  // namespace
+
 double hue_entropy(const int* bins, int n) {
     if (n == 0) return 5.9;
     static const VonMisesTable table;  // immutable after construction
-    double p[kHueBins];
-    double sum = 0;
-    for (int k = 0; k < kHueBins; ++k) {
-        double v = 0.001;
-        for (int i = 0; i < n; ++i) {
-            int d = k - bins[i];
-            if (d < 0) d += kHueBins;
-            v += table.w[d];
+    // The 2011 entropy sums over 360 one-degree bins. The mixture is a sum of kernels about
+    // 23 degrees wide (kappa = 2 pi), so sums of p and p log p over every 8th bin equal an
+    // eighth of the 360-bin sums to about 1e-10 (trapezoid rule on a smooth periodic
+    // function): 45 samples, 8x less work, the same value to 9 digits.
+    constexpr int kStep = 8, kSamples = kHueBins / kStep;
+    double p[kSamples];
+    for (int k = 0; k < kSamples; ++k) p[k] = 0.001;
+    for (int i = 0; i < n; ++i) {
+        const int b = bins[i];
+        for (int k = 0; k < kSamples; ++k) {
+            int d = k * kStep - b;
+            d += d < 0 ? kHueBins : 0;
+            p[k] += table.w[d];
         }
-        p[k] = v;
-        sum += v;
     }
-    double h = 0;
-    for (int k = 0; k < kHueBins; ++k) {
-        const double q = p[k] / sum;
-        h -= q * std::log(q);
+    double sum = 0, plogp = 0;
+    for (int k = 0; k < kSamples; ++k) {
+        sum += p[k];
+        plogp += p[k] * fast_log(p[k]);
     }
-    return h;
+    // -sum q log q over 360 bins with q = p / S equals log S - (sum p log p) / S.
+    return std::log(kStep * sum) - plogp / sum;
 }
 
 void hue_features(const double (*hsv)[3], int n, const HueStatistics& stats, double* out) {

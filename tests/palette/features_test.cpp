@@ -171,3 +171,10 @@ TEST_CASE("Ou-Luo harmony: identical colours beat a clashing pair; symmetric", "
     const double hl = 0.28 + 0.54 * std::tanh(-3.88 + 0.029 * 100) + 0.14 + 0.15 * std::tanh(-2.0);
     CHECK(ou_luo_harmony(grey, grey) == Approx(0.04 + 0.53 * std::tanh(0.8) + hl).margin(0.01));
 }
+
+TEST_CASE("Ou-Luo hue term: the trigonometry-free form equals the textbook one", "[palette][features]") {
+    for (const Lab lab : {Lab{50, 70, 50}, Lab{80, -20, 90}, Lab{30, 10, -60}, Lab{60, -50, -5}, Lab{40, 0.5, 0.2}}) {
+        const Lch l = lab_to_lch(lab);
+        CHECK(ou_luo_hue_term(lab, l.C, l.h) == Approx(ou_luo_hue_term(l.L, l.C, l.h)).margin(1e-12));
+    }
+}

@@ -1,0 +1,35 @@
+// A small multilayer perceptron regressor, the stronger learner beside LASSO: one hidden tanh
+// layer on standardised features, trained on squared error with L2 weight decay by Adam on
+// mini-batches (Kingma & Ba 2015). Several nets from different seeds are averaged by the model.
+// Prediction is a fixed-size matrix-vector product with no allocation.
+#pragma once
+#include <Eigen/Core>
+
+#include "core/rng.hpp"
+
+namespace tessera::palette {
+
+constexpr int kMaxHidden = 64;
+
+struct MlpOptions {
+    int hidden = 32;
+    int epochs = 60;
+    int batch = 32;
+    double learning_rate = 1e-3;
+    double weight_decay = 1e-3;
+};
+
+struct Mlp {
+    Eigen::MatrixXf w1;  // hidden x inputs
+    Eigen::VectorXf b1;  // hidden
+    Eigen::VectorXf w2;  // hidden
+    float b2 = 0;
+
+    // z: one row of standardised features (inputs long).
+    double predict(const float* z) const;
+};
+
+// Fits y (any scale; standardised internally and mapped back) on standardised features z.
+Mlp train_mlp(const Eigen::MatrixXd& z, const Eigen::VectorXd& y, const MlpOptions& opt, Rng& rng);
+
+}  // namespace tessera::palette

@@ -1,0 +1,199 @@
+#include "palette/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+
+namespace tessera::palette {
+
+double Model::rate(const Palette& p) const {
+    FeatureVector f;
+    palette_features(p, hue, f.data());
+    scaler.apply(f.data());
+    double r = 0;
+    if (blend > 0) r += blend * lasso.predict(f.data());
+    if (blend < 1 && !nets.empty()) {
+        float z[kFeatureCount];
+        for (int j = 0; j < kFeatureCount; ++j) z[j] = static_cast<float>(f[j]);
+        double s = 0;
+        for (const auto& net : nets) s += net.predict(z);
+        r += (1 - blend) * s / static_cast<double>(nets.size());
+    }
+    if (!std::isfinite(r)) r = train_mean;
+    return std::clamp(r, 1.0, 5.0);
+}
+
+namespace {
+
+const char* kMagic = "tessera-palette-model";
+
+void put(std::string& out, double v, const char* fmt = "%.9g") {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    out += buf;
+}
+
+template <class It>
+void put_line(std::string& out, const char* key, It begin, It end, const char* fmt = "%.9g") {
+    out += key;
+    for (It i = begin; i != end; ++i) {
+        out += ' ';
+        put(out, *i, fmt);
+    }
+    out += '\n';
+}
+
+void put_upper_triangle(std::string& out, const char* key, const std::vector<float>& t) {
+    std::vector<float> v;
+    for (int i = 0; i < kHueBins; ++i)
+        for (int j = i; j < kHueBins; ++j) v.push_back(t[i * kHueBins + j]);
+    put_line(out, key, v.begin(), v.end(), "%.6g");
+}
+
+// Reads "key v1 v2 ..." lines, checking keys and counts; errors carry FILE:LINE.
+class Reader {
+public:
+    explicit Reader(const std::filesystem::path& file) : name_(file.string()), in_(file) {
+        if (!in_) throw Error("cannot read model file", {name_});
+    }
+    std::vector<std::string> words(const std::string& key) {
+        std::string line;
+        if (!std::getline(in_, line)) fail("truncated model file: expected '" + key + "'");
+        ++line_;
+        std::istringstream s(line);
+        std::vector<std::string> w;
+        for (std::string t; s >> t;) w.push_back(t);
+        if (w.empty() || w[0] != key) fail("expected '" + key + "'");
+        return w;
+    }
+    std::vector<double> numbers(const std::string& key, size_t count) {
+        const auto w = words(key);
+        if (w.size() != count + 1)
+            fail("'" + key + "' needs " + std::to_string(count) + " values, has " + std::to_string(w.size() - 1));
+        std::vector<double> v(count);
+        for (size_t i = 0; i < count; ++i) {
+            char* end = nullptr;
+            v[i] = std::strtod(w[i + 1].c_str(), &end);
+            if (*end != '\0' || !std::isfinite(v[i])) fail("malformed number '" + w[i + 1] + "'");
+        }
+        return v;
+    }
+    double number(const std::string& key) { return numbers(key, 1)[0]; }
+    [[noreturn]] void fail(const std::string& what) const { throw Error(what, {name_, line_}); }
+    int line() const { return line_; }
+
+private:
+    std::string name_;
+    std::ifstream in_;
+    int line_ = 0;
+};
+
+std::vector<float> read_upper_triangle(Reader& r, const std::string& key) {
+    const auto v = r.numbers(key, kHueBins * (kHueBins + 1) / 2);
+    std::vector<float> t(kHueBins * kHueBins);
+    size_t k = 0;
+    for (int i = 0; i < kHueBins; ++i)
+        for (int j = i; j < kHueBins; ++j) t[i * kHueBins + j] = t[j * kHueBins + i] = static_cast<float>(v[k++]);
+    return t;
+}
+
+}  // namespace
+
+void save_model(const Model& m, const std::filesystem::path& file) {
+    std::string out;
+    out += std::string(kMagic) + " " + std::to_string(kModelFormatVersion) + "\n";
+    out += "features " + std::to_string(kFeatureCount) + "\n";
+    out += "data " + m.data + "\n";
+    out += "train_count " + std::to_string(m.train_count) + "\n";
+    const double tm[1] = {m.train_mean};
+    put_line(out, "train_mean", tm, tm + 1);
+    const double cv[3] = {m.cv.r, m.cv.mae, m.cv.mse};
+    put_line(out, "cv_r_mae_mse", cv, cv + 3);
+    const double bl[1] = {m.blend};
+    put_line(out, "blend", bl, bl + 1);
+    put_line(out, "scaler_mean", m.scaler.mean.begin(), m.scaler.mean.end());
+    put_line(out, "scaler_scale", m.scaler.scale.begin(), m.scaler.scale.end());
+    const double lb[2] = {m.lambda, m.lasso.b};
+    put_line(out, "lasso_lambda_bias", lb, lb + 2);
+    put_line(out, "lasso_w", m.lasso.w.data(), m.lasso.w.data() + m.lasso.w.size());
+    const int hidden = m.nets.empty() ? 0 : static_cast<int>(m.nets[0].b1.size());
+    out += "mlp " + std::to_string(m.nets.size()) + " " + std::to_string(hidden) + "\n";
+    for (const auto& net : m.nets) {
+        const float b2[1] = {net.b2};
+        put_line(out, "mlp_b2", b2, b2 + 1);
+        put_line(out, "mlp_w2", net.w2.data(), net.w2.data() + net.w2.size());
+        put_line(out, "mlp_b1", net.b1.data(), net.b1.data() + net.b1.size());
+        for (int i = 0; i < hidden; ++i) {
+            const Eigen::VectorXf row = net.w1.row(i).transpose();
+            put_line(out, "mlp_w1", row.data(), row.data() + row.size());
+        }
+    }
+    put_line(out, "hue_prob", m.hue.prob.begin(), m.hue.prob.end(), "%.6g");
+    put_upper_triangle(out, "hue_joint", m.hue.joint);
+    put_upper_triangle(out, "hue_adj", m.hue.adj);
+    out += "end\n";
+    write_file_atomic(file, out);
+}
+
+Model load_model(const std::filesystem::path& file) {
+    Reader r(file);
+    const auto head = r.words(kMagic);
+    if (head.size() != 2 || head[1] != std::to_string(kModelFormatVersion))
+        r.fail("model file of format version " + (head.size() > 1 ? head[1] : std::string("?")) +
+               "; this tessera reads version " + std::to_string(kModelFormatVersion) + " (retrain the model)");
+    if (r.number("features") != kFeatureCount)
+        r.fail("model file for another feature set; this tessera computes " + std::to_string(kFeatureCount) +
+               " features (retrain the model)");
+    Model m;
+    {
+        const auto w = r.words("data");
+        for (size_t i = 1; i < w.size(); ++i) m.data += (i > 1 ? " " : "") + w[i];
+    }
+    m.train_count = static_cast<int>(r.number("train_count"));
+    m.train_mean = r.number("train_mean");
+    const auto cv = r.numbers("cv_r_mae_mse", 3);
+    m.cv = {cv[0], cv[1], cv[2]};
+    m.blend = r.number("blend");
+    if (m.blend < 0 || m.blend > 1) r.fail("blend weight outside [0, 1]");
+    m.scaler.mean = r.numbers("scaler_mean", kFeatureCount);
+    m.scaler.scale = r.numbers("scaler_scale", kFeatureCount);
+    for (double s : m.scaler.scale)
+        if (!(s > 0)) r.fail("non-positive feature scale");
+    const auto lb = r.numbers("lasso_lambda_bias", 2);
+    m.lambda = lb[0];
+    m.lasso.b = lb[1];
+    const auto w = r.numbers("lasso_w", kFeatureCount);
+    m.lasso.w = Eigen::Map<const Eigen::VectorXd>(w.data(), kFeatureCount);
+    const auto mlp = r.numbers("mlp", 2);
+    const int count = static_cast<int>(mlp[0]), hidden = static_cast<int>(mlp[1]);
+    if (count < 0 || hidden < 0 || hidden > kMaxHidden || (count > 0 && hidden == 0))
+        r.fail("bad MLP size (at most " + std::to_string(kMaxHidden) + " hidden units)");
+    if (count == 0 && m.blend < 1) r.fail("blend weight below 1 needs MLPs");
+    for (int k = 0; k < count; ++k) {
+        Mlp net;
+        net.b2 = static_cast<float>(r.number("mlp_b2"));
+        net.w2 = Eigen::Map<const Eigen::VectorXd>(r.numbers("mlp_w2", hidden).data(), hidden).cast<float>();
+        net.b1 = Eigen::Map<const Eigen::VectorXd>(r.numbers("mlp_b1", hidden).data(), hidden).cast<float>();
+        net.w1.resize(hidden, kFeatureCount);
+        for (int i = 0; i < hidden; ++i)
+            net.w1.row(i) =
+                Eigen::Map<const Eigen::VectorXd>(r.numbers("mlp_w1", kFeatureCount).data(), kFeatureCount)
+                    .cast<float>()
+                    .transpose();
+        m.nets.push_back(std::move(net));
+    }
+    const auto prob = r.numbers("hue_prob", kHueBins);
+    m.hue.prob.assign(prob.begin(), prob.end());
+    m.hue.joint = read_upper_triangle(r, "hue_joint");
+    m.hue.adj = read_upper_triangle(r, "hue_adj");
+    r.words("end");
+    return m;
+}
+
+std::filesystem::path default_model_path() { return std::filesystem::path(TESSERA_SOURCE_DIR) / "models" / "default"; }
+
+}  // namespace tessera::palette

@@ -1,0 +1,48 @@
+// The palette rating model: features (features.hpp) standardised, then a blend of a LASSO
+// linear model and an ensemble of small MLPs, r = a * lasso + (1 - a) * mean(mlp), with the
+// blend weight a chosen by cross-validation (a = 1 is the thesis's model). The hue statistics
+// of its training palettes travel with it. Ratings are clamped to the 1..5 scale.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "palette/features.hpp"
+#include "palette/hue_statistics.hpp"
+#include "palette/lasso.hpp"
+#include "palette/mlp.hpp"
+#include "palette/standardizer.hpp"
+
+namespace tessera::palette {
+
+constexpr int kModelFormatVersion = 1;
+
+struct CvFigures {
+    double r = 0, mae = 0, mse = 0;
+};
+
+struct Model {
+    HueStatistics hue;
+    Standardizer scaler;
+    LinearModel lasso;
+    double lambda = 0;
+    std::vector<Mlp> nets;
+    double blend = 1;  // weight of the LASSO part
+    double train_mean = 0;
+    int train_count = 0;
+    std::string data;        // what it was trained on (free text, one line)
+    CvFigures cv;            // cross-validated figures of this configuration
+
+    // Finite, within [1, 5]. Never allocates.
+    double rate(const Palette& p) const;
+};
+
+// Text format, documented in models/README.md. Errors (tessera::Error, FILE:LINE) for a file
+// that is not a model, is truncated, or has another format version.
+void save_model(const Model& m, const std::filesystem::path& file);
+Model load_model(const std::filesystem::path& file);
+
+// models/default in the source tree this program was built from.
+std::filesystem::path default_model_path();
+
+}  // namespace tessera::palette

@@ -1,0 +1,167 @@
+#include "palette/trainer.hpp"
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "palette/evaluation.hpp"
+
+namespace tessera::palette {
+
+namespace {
+
+Eigen::MatrixXd feature_matrix(const std::vector<PaletteRow>& rows, const std::vector<int>& idx,
+                               const HueStatistics& hue) {
+    Eigen::MatrixXd x(idx.size(), kFeatureCount);
+    FeatureVector f;
+    for (size_t i = 0; i < idx.size(); ++i) {
+        palette_features(rows[idx[i]].palette, hue, f.data());
+        for (int j = 0; j < kFeatureCount; ++j) x(i, j) = f[j];
+    }
+    return x;
+}
+
+HueStatistics hue_for(const std::vector<PaletteRow>& rows, const std::vector<int>& idx,
+                      const std::vector<Palette>& extra) {
+    std::vector<Palette> p = extra;
+    for (int i : idx) p.push_back(rows[i].palette);
+    return estimate_hue_statistics(p);
+}
+
+std::vector<Mlp> train_nets(const Eigen::MatrixXd& z, const Eigen::VectorXd& y, const TrainOptions& opt,
+                            std::uint64_t label) {
+    std::vector<Mlp> nets;
+    const Rng base(opt.seed);
+    for (int k = 0; k < opt.nets; ++k) {
+        Rng rng = base.derive(label * 1000 + k);
+        nets.push_back(train_mlp(z, y, opt.mlp, rng));
+    }
+    return nets;
+}
+
+double mlp_mean(const std::vector<Mlp>& nets, const Eigen::VectorXf& z) {
+    double s = 0;
+    for (const auto& n : nets) s += n.predict(z.data());
+    return s / nets.size();
+}
+
+CvFigures figures(const std::vector<double>& p, const std::vector<double>& y) {
+    const Evaluation e = evaluate(p, y, 0);
+    return {e.r, e.mae, e.mse};
+}
+
+}  // namespace
+
+Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette>& hue_palettes,
+                  const TrainOptions& opt, const Progress& progress, TrainReport* report) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int n = static_cast<int>(rows.size());
+    if (n < 2 * opt.folds) throw Error("too few rated palettes to train (" + std::to_string(n) + ")");
+    std::vector<double> y(n);
+    for (int i = 0; i < n; ++i) y[i] = rows[i].rating;
+    std::vector<int> all(n);
+    for (int i = 0; i < n; ++i) all[i] = i;
+
+    // The LASSO path's lambdas come from all rows so that the folds share one grid.
+    progress("features of " + std::to_string(n) + " palettes");
+    const HueStatistics hue_all = hue_for(rows, all, hue_palettes);
+    const Eigen::MatrixXd x_all = feature_matrix(rows, all, hue_all);
+    const Standardizer scaler_all = Standardizer::fit(x_all);
+    const Eigen::MatrixXd z_all = scaler_all.apply(x_all);
+    const Eigen::VectorXd y_all = Eigen::Map<const Eigen::VectorXd>(y.data(), n);
+    const std::vector<double> lambdas = lasso_lambdas(z_all, y_all, 40, 1e-4);
+
+    // Fold assignment: a seeded shuffle of i mod k.
+    std::vector<int> fold(n);
+    for (int i = 0; i < n; ++i) fold[i] = i % opt.folds;
+    Rng shuffle = Rng(opt.seed).derive(0xF01D);
+    for (int i = n - 1; i > 0; --i) std::swap(fold[i], fold[shuffle.below(i + 1)]);
+
+    std::vector<std::vector<double>> lasso_pred(lambdas.size(), std::vector<double>(n));
+    std::vector<double> mlp_pred(n);
+    std::mutex mu;
+    int done = 0;
+    auto run_fold = [&](int k) {
+        std::vector<int> tr, te;
+        for (int i = 0; i < n; ++i) (fold[i] == k ? te : tr).push_back(i);
+        const HueStatistics hue = hue_for(rows, tr, hue_palettes);
+        const Eigen::MatrixXd xtr = feature_matrix(rows, tr, hue), xte = feature_matrix(rows, te, hue);
+        const Standardizer s = Standardizer::fit(xtr);
+        const Eigen::MatrixXd ztr = s.apply(xtr), zte = s.apply(xte);
+        Eigen::VectorXd ytr(tr.size());
+        for (size_t i = 0; i < tr.size(); ++i) ytr[i] = y[tr[i]];
+        const auto path = lasso_path(ztr, ytr, lambdas);
+        const auto nets = train_nets(ztr, ytr, opt, k + 1);
+        std::lock_guard<std::mutex> lock(mu);
+        for (size_t i = 0; i < te.size(); ++i) {
+            const Eigen::VectorXd row = zte.row(i).transpose();
+            for (size_t l = 0; l < lambdas.size(); ++l) lasso_pred[l][te[i]] = path[l].predict(row.data());
+            if (!nets.empty()) mlp_pred[te[i]] = mlp_mean(nets, row.cast<float>());
+        }
+        progress("cross-validation fold " + std::to_string(++done) + "/" + std::to_string(opt.folds));
+    };
+    std::vector<std::thread> workers;
+    int next = 0;
+    std::mutex next_mu;
+    const int jobs = std::max(1, std::min(opt.jobs, opt.folds));
+    std::exception_ptr failure;
+    for (int j = 0; j < jobs; ++j)
+        workers.emplace_back([&] {
+            for (;;) {
+                int k;
+                {
+                    std::lock_guard<std::mutex> lock(next_mu);
+                    if (next >= opt.folds || failure) return;
+                    k = next++;
+                }
+                try {
+                    run_fold(k);
+                } catch (...) {
+                    std::lock_guard<std::mutex> lock(next_mu);
+                    failure = std::current_exception();
+                }
+            }
+        });
+    for (auto& w : workers) w.join();
+    if (failure) std::rethrow_exception(failure);
+
+    TrainReport rep;
+    size_t best = 0;
+    for (size_t l = 0; l < lambdas.size(); ++l)
+        if (figures(lasso_pred[l], y).mse < figures(lasso_pred[best], y).mse) best = l;
+    rep.lambda = lambdas[best];
+    rep.lasso = figures(lasso_pred[best], y);
+    rep.blend = 1;
+    rep.chosen = rep.lasso;
+    if (opt.nets > 0) {
+        rep.mlp = figures(mlp_pred, y);
+        for (double a : opt.blend_grid) {
+            std::vector<double> p(n);
+            for (int i = 0; i < n; ++i) p[i] = a * lasso_pred[best][i] + (1 - a) * mlp_pred[i];
+            const CvFigures f = figures(p, y);
+            if (f.mse < rep.chosen.mse) {
+                rep.chosen = f;
+                rep.blend = a;
+            }
+        }
+    }
+
+    progress("final fit on all " + std::to_string(n) + " palettes");
+    Model m;
+    m.hue = hue_all;
+    m.scaler = scaler_all;
+    const std::vector<double> path_to_best(lambdas.begin(), lambdas.begin() + best + 1);
+    m.lasso = lasso_path(z_all, y_all, path_to_best).back();
+    m.lambda = rep.lambda;
+    m.blend = rep.blend;
+    if (rep.blend < 1) m.nets = train_nets(z_all, y_all, opt, 0);
+    m.train_mean = y_all.mean();
+    m.train_count = n;
+    m.data = opt.data_description;
+    m.cv = rep.chosen;
+    rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (report) *report = rep;
+    return m;
+}
+
+}  // namespace tessera::palette

@@ -1,0 +1,40 @@
+// Training the rating model (thesis §4.2.3, extended): k-fold cross-validation chooses the
+// LASSO lambda (eq. 4.1) and the weight of LASSO against an MLP ensemble in the blend; the
+// chosen configuration is then refitted on all rows. Each fold estimates its hue statistics
+// from its own training palettes (plus any rating-free hue palettes) so that the
+// cross-validated figures never see a held-out palette. Folds run on `jobs` threads; every
+// random choice comes from the seed, so the same data and options give the same model.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "palette/model.hpp"
+#include "palette/palette_csv.hpp"
+
+namespace tessera::palette {
+
+struct TrainOptions {
+    int folds = 10;
+    int nets = 4;  // MLPs in the ensemble; 0 trains LASSO only
+    MlpOptions mlp;
+    std::vector<double> blend_grid = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+    std::uint64_t seed = 1;
+    int jobs = 2;
+    std::string data_description;
+};
+
+struct TrainReport {
+    CvFigures lasso, mlp, chosen;
+    double lambda = 0, blend = 1;
+    double seconds = 0;
+};
+
+using Progress = std::function<void(const std::string&)>;
+
+// rows: rated palettes; hue_palettes: extra palettes for the hue statistics only.
+Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette>& hue_palettes,
+                  const TrainOptions& opt, const Progress& progress, TrainReport* report = nullptr);
+
+}  // namespace tessera::palette

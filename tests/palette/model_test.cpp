@@ -1,0 +1,89 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "palette/model.hpp"
+#include "palette/palette_csv.hpp"
+#include "palette/trainer.hpp"
+#include "support.hpp"
+
+using namespace tessera;
+using namespace tessera::palette;
+
+namespace {
+
+// A tiny training run: 300 MTurk rows, 3 folds, 2 small MLPs, a few epochs (well under a second
+// of MLP work): enough to exercise the whole pipeline, not to rate well.
+std::vector<PaletteRow> slice(size_t n) {
+    auto rows = read_palette_csv(test::shared_dir() / "datasets/palettes/mturk-train.csv", true);
+    rows.resize(n);
+    return rows;
+}
+
+TrainOptions tiny_options() {
+    TrainOptions opt;
+    opt.folds = 3;
+    opt.nets = 2;
+    opt.mlp.hidden = 8;
+    opt.mlp.epochs = 3;
+    opt.jobs = 2;
+    return opt;
+}
+
+}  // namespace
+
+TEST_CASE("training: cross-validated figures, deterministic model, save/load round trip", "[palette][model]") {
+    const auto rows = slice(300);
+    TrainReport rep;
+    std::vector<std::string> log;
+    const Model m = train_model(rows, {}, tiny_options(), [&](const std::string& s) { log.push_back(s); }, &rep);
+    CHECK(log.size() >= 3);  // progress: features, folds, final fit
+    CHECK(std::isfinite(rep.chosen.r));
+    CHECK(rep.chosen.mse <= rep.lasso.mse + 1e-12);  // the blend grid contains pure LASSO
+    CHECK(rep.blend >= 0);
+    CHECK(rep.blend <= 1);
+    CHECK(m.train_count == 300);
+
+    test::TempDir dir;
+    save_model(m, dir.path / "a");
+    const Model again = train_model(rows, {}, tiny_options(), [](const std::string&) {});
+    save_model(again, dir.path / "b");
+    CHECK(test::read_file(dir.path / "a") == test::read_file(dir.path / "b"));  // same data + seed
+
+    const Model loaded = load_model(dir.path / "a");
+    for (const auto& row : rows) {
+        const double r = m.rate(row.palette), l = loaded.rate(row.palette);
+        REQUIRE(r >= 1);
+        REQUIRE(r <= 5);
+        REQUIRE(std::fabs(r - l) < 1e-5);  // the file keeps 9 significant digits
+    }
+}
+
+TEST_CASE("load_model rejects other versions, truncation and garbage with FILE:LINE", "[palette][model]") {
+    test::TempDir dir;
+    const Model m = train_model(slice(120), {}, tiny_options(), [](const std::string&) {});
+    const auto good = dir.path / "good";
+    save_model(m, good);
+    const std::string text = test::read_file(good);
+
+    auto error_of = [&](const std::string& content) {
+        const auto p = dir.path / "bad";
+        test::write_file(p, content);
+        try {
+            load_model(p);
+        } catch (const Error& e) {
+            return e;
+        }
+        FAIL("expected an error");
+        return Error("");
+    };
+    std::string other = text;
+    other.replace(0, other.find('\n'), "tessera-palette-model 999");
+    const Error v = error_of(other);
+    CHECK(v.pos().line == 1);
+    CHECK(v.message().find("version") != std::string::npos);
+    CHECK(error_of("hello\n").pos().line == 1);
+    const Error t = error_of(text.substr(0, text.size() / 2));
+    CHECK(t.pos().line > 5);
+    CHECK_THROWS_AS(load_model(dir.path / "missing"), Error);
+}

@@ -2,6 +2,8 @@
 // a large, even nearest-neighbour spacing, for the union and for each class.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "core/rng.hpp"
 #include "sampler/sampler.hpp"
 #include "sampler/spacing.hpp"
@@ -65,4 +67,53 @@ TEST_CASE("anisotropic classes (fixed and random angles) are blue noise", "[samp
     ClassParams fixed = params(2, 1, 1);
     fixed.angle_deg = 30;
     check_blue(sample(d, {fixed, params(1.5, 0.75, 1, Orientation::Random), params(1, 1, 2)}, rng), d, 3, 0.3, 0.55);
+}
+
+// Mean periodogram in the band lo <= |f| / f_density < hi, within 30 degrees of the kx
+// axis (along_x) or of the ky axis.
+static double sector_power(const Spectrum& s, bool along_x, double lo, double hi) {
+    const double f_n = density_frequency(s.count, s.width, s.height);
+    double sum = 0;
+    int n = 0;
+    for (int ky = -s.half; ky <= s.half; ++ky)
+        for (int kx = -s.half; kx <= s.half; ++kx) {
+            const double fx = kx / s.width, fy = ky / s.height, r = std::hypot(fx, fy) / f_n;
+            if (r < lo || r >= hi) continue;
+            const double deg = std::atan2(std::abs(fy), std::abs(fx)) * 180 / M_PI;
+            if (along_x ? deg > 30 : deg < 60) continue;
+            sum += s.at(kx, ky), ++n;
+        }
+    REQUIRE(n > 10);
+    return sum / n;
+}
+
+TEST_CASE("anisotropic samples warp back to isotropic blue noise (thesis appendix A.2)", "[sampler][bluenoise]") {
+    // Three classes of 2:1 ellipses along x, as the thesis's scaling warp (eq. A.1): the
+    // spectrum is squeezed along kx; undoing the warp x -> x / 2 (eq. A.2) makes it round.
+    std::vector<ClassParams> classes(3, params(2, 1, 1));
+    const Domain d{160, 80, true};
+    tessera::Rng rng(7);
+    const auto s = sample(d, classes, rng);
+    std::vector<Vec2> raw, warped;
+    for (const auto& x : s) raw.push_back(x.p), warped.push_back({x.p.x / 2, x.p.y});
+    const Spectrum a = periodogram(raw, 160, 80, spectrum_half(raw.size(), 160, 80, 1.2, 200));
+    const Spectrum b = periodogram(warped, 80, 80, spectrum_half(warped.size(), 80, 80, 1.2, 200));
+    const double raw_ratio = sector_power(a, true, 0.3, 0.7) / sector_power(a, false, 0.3, 0.7);
+    const double low = sector_power(b, true, 0.3, 0.7) / sector_power(b, false, 0.3, 0.7);
+    const double mid = sector_power(b, true, 0.7, 1.1) / sector_power(b, false, 0.7, 1.1);
+    INFO("raw x/y " << raw_ratio << ", warped x/y " << low << " (low band), " << mid << " (peak band)");
+    CHECK(raw_ratio > 2.5);
+    CHECK(low > 0.6);
+    CHECK(low < 1.6);
+    CHECK(mid > 0.75);
+    CHECK(mid < 1.33);
+    CHECK(low_frequency_ratio(b) < 0.2);
+    // Each class, warped back, is blue noise too.
+    for (int c = 0; c < 3; ++c) {
+        std::vector<Vec2> one;
+        for (const auto& x : s)
+            if (x.cls == c) one.push_back({x.p.x / 2, x.p.y});
+        const Spectrum sc = periodogram(one, 80, 80, spectrum_half(one.size(), 80, 80, 0.6, 200));
+        CHECK(low_frequency_ratio(sc) < 0.45);
+    }
 }

@@ -51,7 +51,7 @@ Job parse_job(const fs::path& file, const RunOptions& options) {
     top.require(!output_dir.empty(), "output_dir", "is empty");
     const auto seed = top.integer("seed").value_or(1);
     top.require(seed >= 0, "seed", "must be a non-negative integer");
-    for (const char* later : {"coloring", "magic_sheet"})
+    for (const char* later : {"coloring"})
         top.require(!top.has(later), later, std::string("sections ([[") + later + "]]) are not supported yet");
 
     std::set<std::string> names;
@@ -59,8 +59,13 @@ Job parse_job(const fs::path& file, const RunOptions& options) {
         const std::string name = section_name(t, names);
         job.tiles.push_back(parse_tile(t, name));
     }
+    for (auto& t : top.tables("magic_sheet")) {
+        const std::string name = section_name(t, names);
+        job.magic_sheets.push_back(parse_magic_sheet(t, name));
+    }
     top.finish();
-    if (job.tiles.empty()) throw Error("job has no sections: add a [[tile]]", {file.string()});
+    if (job.tiles.empty() && job.magic_sheets.empty())
+        throw Error("job has no sections: add a [[tile]] or a [[magic_sheet]]", {file.string()});
 
     job.context.output_dir = options.out_dir ? *options.out_dir : file.parent_path() / output_dir;
     job.context.seed = static_cast<std::uint64_t>(seed);
@@ -71,6 +76,7 @@ Job parse_job(const fs::path& file, const RunOptions& options) {
 
 void run_job(const Job& job) {
     for (const auto& tile : job.tiles) run_tile(tile, job.context);
+    for (const auto& sheet : job.magic_sheets) run_magic_sheet(sheet, job.context);
 }
 
 }  // namespace tessera::job

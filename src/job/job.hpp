@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "job/magic_sheet_section.hpp"
 #include "job/tile_section.hpp"
 
 namespace tessera::job {
@@ -21,6 +22,7 @@ struct Job {
     std::filesystem::path file;
     Context context;
     std::vector<TileJob> tiles;
+    std::vector<MagicSheetJob> magic_sheets;
 };
 
 // Parses and validates everything (including every input file the job names); throws

@@ -48,7 +48,7 @@ TEST_CASE("bad job files give one positioned line, exit 2 and no output", "[job]
         {"absurd size", replaced(replaced(good_tile(), "size_mm = [40, 30]", "size_mm = [1000000, 1000000]"), "dpi = 72", "dpi = 1200"), 7, "too large"},
         {"duplicate key", good_tile("dpi = 300\n"), 10, ""},
         {"duplicate section name", good_tile() + "\n[[tile]]\nname = \"t\"\n", 16, "used by another"},
-        {"later section", good_tile() + "\n[[magic_sheet]]\nname = \"m\"\n", 0, "magic_sheet"},
+        {"later section", good_tile() + "\n[[coloring]]\nname = \"m\"\n", 0, "coloring"},
         {"version missing", "[[tile]]\nname = \"t\"\n", 0, "version"},
     };
     for (const auto& c : cases) {

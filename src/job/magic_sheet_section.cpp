@@ -1,0 +1,181 @@
+#include "job/magic_sheet_section.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "job/image_input.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tessera::job {
+
+namespace {
+
+constexpr int kMaxShares = 16;
+constexpr int kMaxCopies = 20;
+
+// Paths in an array key, relative to the job file, each an existing file.
+std::vector<fs::path> input_files(TableReader& t, const std::string& key) {
+    const auto names = t.strings(key);
+    t.require(names.has_value(), key, "is required (an array of image files)");
+    std::vector<fs::path> out;
+    for (std::size_t i = 0; i < names->size(); ++i) {
+        const std::string& n = (*names)[i];
+        const fs::path p = fs::path(n).is_absolute() ? fs::path(n) : t.file().parent_path() / n;
+        std::error_code ec;
+        t.require(!n.empty() && fs::is_regular_file(p, ec), key,
+                  "item " + std::to_string(i + 1) + ": no such file: " + p.string());
+        out.push_back(p);
+    }
+    return out;
+}
+
+std::string number(double v) {
+    if (!std::isfinite(v)) return "null";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6f", v);
+    return buf;
+}
+
+std::string figures_json(const evcs::SheetFigures& f) {
+    return "{\"mssim\": " + number(f.mssim) + ", \"psnr_db\": " + number(f.psnr_db) + "}";
+}
+
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (const char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 32) continue;
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string sheet_name(std::size_t k) { return k == 0 ? "common" : "share" + std::to_string(k); }
+
+std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set) {
+    const evcs::MagicSheetReport& r = set.report;
+    std::ostringstream o;
+    o << "{\n  \"name\": " << json_string(job.name) << ",\n  \"mode\": \"" << evcs::to_string(job.inputs.mode)
+      << "\",\n  \"input_size\": [" << job.inputs.common.cols << ", " << job.inputs.common.rows << "],\n"
+      << "  \"optimized\": " << (job.optimize ? "true" : "false")
+      << ",\n  \"profile\": " << json_string(job.profile.name) << ",\n  \"dpi\": " << job.profile.dpi
+      << ",\n  \"dots_per_subpixel\": " << job.layout.dots_per_subpixel << ",\n  \"image_size_px\": ["
+      << job.layout.image_width_px << ", " << job.layout.image_height_px << "],\n"
+      << "  \"protocol\": \"each sheet blurred with a 5x5 Gaussian, compared with its cover scaled to the sheet size "
+         "(bilinear): MSSIM (Wang et al. 2004, 11x11 Gaussian window) and PSNR; colour sheets in luma\",\n"
+      << "  \"sheets\": [\n";
+    for (std::size_t k = 0; k < set.sheets.size(); ++k) {
+        o << "    {\"sheet\": \"" << sheet_name(k)
+          << "\", \"pdf\": " << json_string(job.name + "-" + sheet_name(k) + ".pdf")
+          << ", \"without_optimization\": " << figures_json(r.unoptimised[k]);
+        if (!r.optimised.empty()) o << ", \"with_optimization\": " << figures_json(r.optimised[k]);
+        o << "}" << (k + 1 < set.sheets.size() ? "," : "") << "\n";
+    }
+    o << "  ],\n  \"stacks\": [\n";
+    for (std::size_t i = 0; i < set.stacks.size(); ++i)
+        o << "    {\"stack\": \"stack" << i + 1 << "\", \"sheets\": [\"common\", \"share" << i + 1
+          << "\"], \"secret_correlation\": " << number(r.stack_secret_correlation[i]) << "}"
+          << (i + 1 < set.stacks.size() ? "," : "") << "\n";
+    o << "  ],\n  \"leakage_bits_per_block\": {\"without_optimization\": " << number(r.leakage_unoptimised);
+    if (!r.optimised.empty()) o << ", \"with_optimization\": " << number(r.leakage_optimised);
+    o << "}\n}\n";
+    return o.str();
+}
+
+std::string png_bytes(const evcs::SheetPlanes& sheet) {
+    std::vector<unsigned char> buf;
+    if (!cv::imencode(".png", evcs::preview_image(sheet), buf)) throw std::runtime_error("cannot encode a preview PNG");
+    return std::string(buf.begin(), buf.end());
+}
+
+}  // namespace
+
+MagicSheetJob parse_magic_sheet(TableReader& t, const std::string& name) {
+    MagicSheetJob job;
+    job.name = name;
+    const auto mode = t.choice("mode", {"binary", "gray", "color"}).value_or("gray");
+    job.inputs.mode = evcs::parse_sheet_mode(mode);
+    const bool color = job.inputs.mode == evcs::SheetMode::color;
+    const auto common = t.input_file("common");
+    t.require(common.has_value(), "common", "is required (the common share's cover image)");
+    const std::vector<fs::path> shares = input_files(t, "shares");
+    const std::vector<fs::path> secrets = input_files(t, "secrets");
+    t.require(!shares.empty() && shares.size() <= kMaxShares, "shares", "must list 1 to 16 cover images");
+    t.require(secrets.size() == shares.size(), "secrets",
+              "must list one secret per share (" + std::to_string(shares.size()) + "), not " +
+                  std::to_string(secrets.size()));
+    job.optimize = t.boolean("optimize").value_or(true);
+    const std::string profile_name = t.string("profile").value_or("transparency-a4-600dpi");
+    const auto dpi = t.integer("dpi");
+    const auto k = t.integer("dots_per_subpixel").value_or(1);
+    t.require(k >= 1 && k <= 64, "dots_per_subpixel", "must be a whole number from 1 to 64");
+    const auto copies = t.integer("copies").value_or(1);
+    t.require(copies >= 1 && copies <= kMaxCopies, "copies", "must be a whole number from 1 to 20");
+    job.copies = static_cast<int>(copies);
+    t.finish();
+
+    try {
+        job.profile = print::read_output_profile(
+            print::find_output_profile(profile_name, t.file().parent_path(), t.pos("profile")));
+    } catch (const Error& e) {
+        if (!e.pos().file.empty() && e.pos().file != t.file().string()) throw;  // an error inside the profile file
+        throw Error(t.path() + ": 'profile': " + e.message(), t.pos("profile"));
+    }
+    if (dpi) {
+        t.require(*dpi >= 72 && *dpi <= 9600, "dpi", "must be a whole number from 72 to 9600");
+        job.profile.dpi = static_cast<int>(*dpi);
+        t.require(job.profile.page_width_px() >= 0 && job.profile.page_height_px() >= 0 && job.profile.margin_px() >= 0,
+                  "dpi",
+                  "= " + std::to_string(*dpi) + " does not put the page of profile '" + job.profile.name +
+                      "' on whole device pixels (try a multiple of 24)");
+    }
+
+    // Every image must have the common image's size: no silent resizing.
+    job.inputs.common = read_input_image(*common, color, t.pos("common"));
+    auto load = [&](const std::vector<fs::path>& files, const std::string& key, std::vector<cv::Mat>& out) {
+        for (std::size_t i = 0; i < files.size(); ++i) {
+            out.push_back(read_input_image(files[i], color, t.pos(key)));
+            const cv::Size s = out.back().size(), c = job.inputs.common.size();
+            t.require(s == c, key,
+                      "item " + std::to_string(i + 1) + " (" + files[i].filename().string() + ") is " +
+                          std::to_string(s.width) + "x" + std::to_string(s.height) + ", but the common image is " +
+                          std::to_string(c.width) + "x" + std::to_string(c.height) +
+                          ": all images of a set must have one size");
+        }
+    };
+    load(shares, "shares", job.inputs.covers);
+    load(secrets, "secrets", job.inputs.secrets);
+    const cv::Size size = job.inputs.common.size();
+    t.require(size.width >= 11 && size.height >= 11, "common", "is smaller than 11x11 pixels, too small to measure");
+    job.layout = print::share_layout(job.profile, size, static_cast<int>(k), t.pos(dpi ? "dpi" : "profile"));
+    return job;
+}
+
+void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
+    evcs::OptimiseOptions options;
+    options.threads = static_cast<int>(context.threads);
+    if (context.progress) std::cerr << job.name << ": encoding" << (job.optimize ? " and optimising" : "") << "\n";
+    const evcs::MagicSheetSet set =
+        evcs::make_magic_sheets(job.inputs, job.optimize, options, context.rng("magic_sheet", job.name));
+
+    // Everything is produced in memory first, so a failure leaves no partial set behind.
+    std::vector<std::pair<fs::path, std::string>> files;
+    for (std::size_t k = 0; k < set.sheets.size(); ++k) {
+        const std::string stem = job.name + "-" + sheet_name(k);
+        files.emplace_back(context.output(stem, ".pdf"), print::share_pdf(set.sheets[k], job.layout, job.profile,
+                                                                          job.name + ": " + sheet_name(k), job.copies));
+        files.emplace_back(context.output(stem, ".png"), png_bytes(set.sheets[k]));
+    }
+    for (std::size_t i = 0; i < set.stacks.size(); ++i)
+        files.emplace_back(context.output(job.name + "-stack" + std::to_string(i + 1), ".png"),
+                           png_bytes(set.stacks[i]));
+    files.emplace_back(context.output(job.name, ".report.json"), report_json(job, set));
+    for (const auto& [path, bytes] : files) write_file_atomic(path, bytes);
+}
+
+}  // namespace tessera::job

@@ -1,0 +1,31 @@
+// [[magic_sheet]] sections: a Magic Sheet set (thesis ch. 5): a common share and N picture
+// shares whose stacks reveal N secrets, as print-exact PDFs, PNG previews and a report.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "evcs/magic_sheet.hpp"
+#include "job/context.hpp"
+#include "job/toml_reader.hpp"
+#include "print/output_profile.hpp"
+#include "print/share_pdf.hpp"
+
+namespace tessera::job {
+
+struct MagicSheetJob {
+    std::string name;
+    evcs::MagicSheetInputs inputs;
+    bool optimize = true;
+    print::OutputProfile profile;  // with the section's dpi when it sets one
+    print::ShareLayout layout;
+    int copies = 1;
+};
+
+// Reads and validates one [[magic_sheet]] table, loading every image and checking that the set
+// fits the page, so that bad input fails before anything is written.
+MagicSheetJob parse_magic_sheet(TableReader& table, const std::string& name);
+// Writes <name>-common.pdf, <name>-share1.pdf ..., PNG previews <name>-common.png,
+// <name>-shareI.png, <name>-stackI.png, and <name>.report.json.
+void run_magic_sheet(const MagicSheetJob& job, const Context& context);
+
+}  // namespace tessera::job

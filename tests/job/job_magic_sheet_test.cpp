@@ -1,0 +1,189 @@
+// [[magic_sheet]] end to end through `tessera run`: the PDFs rasterised by Ghostscript give
+// back the previews bit for bit, AND-ing the rasterised sheets gives the stack previews, the
+// report carries the figures, re-runs are byte-identical, and bad input fails cleanly.
+#include <catch2/catch.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <regex>
+
+#include "print/output_profile.hpp"
+#include "print/share_pdf.hpp"
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A small page keeps rasterising quick; the job finds it in <job dir>/output_profiles/.
+const char* kTinyProfile =
+    "name = \"tiny\"\nmedia = \"transparency\"\npage_size_pt = [144, 126]\ndpi = 600\nmargin_pt = 36\n";
+
+void write_png(const fs::path& p, const cv::Mat& m) { REQUIRE(cv::imwrite(p.string(), m)); }
+
+// Small authored images: gradients and shapes for covers, letters for secrets.
+void write_images(const fs::path& dir, cv::Size size) {
+    cv::Mat a(size, CV_8UC3), b(size, CV_8UC3), c(size, CV_8UC3);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            a.at<cv::Vec3b>(y, x) = {uchar(255 * x / size.width), 120, uchar(255 * y / size.height)};
+            b.at<cv::Vec3b>(y, x) = {200, uchar(255 * (x + y) / (size.width + size.height)), 60};
+            c.at<cv::Vec3b>(y, x) = {uchar(128 + 100 * std::sin(x * 0.4)), uchar(128 + 100 * std::cos(y * 0.3)), 128};
+        }
+    cv::circle(a, {size.width / 3, size.height / 2}, size.height / 4, {30, 30, 220}, cv::FILLED);
+    cv::rectangle(b, {size.width / 2, 2}, {size.width - 3, size.height / 2}, {20, 160, 20}, cv::FILLED);
+    write_png(dir / "common.png", a);
+    write_png(dir / "cover1.png", b);
+    write_png(dir / "cover2.png", c);
+    for (int i = 1; i <= 2; ++i) {
+        cv::Mat s(size, CV_8UC3, cv::Scalar(255, 255, 255));
+        cv::putText(s, i == 1 ? "A" : "B", {size.width / 4, size.height * 4 / 5}, cv::FONT_HERSHEY_SIMPLEX,
+                    size.height / 26.0, {0, 0, 0}, 3);
+        write_png(dir / ("secret" + std::to_string(i) + ".png"), s);
+    }
+}
+
+std::string job_text(const std::string& extra = "", const std::string& mode = "color") {
+    return "version = 1\noutput_dir = \"out\"\nseed = 4\n\n[[magic_sheet]]\nname = \"ms\"\ncommon = \"common.png\"\n"
+           "shares = [\"cover1.png\", \"cover2.png\"]\nsecrets = [\"secret1.png\", \"secret2.png\"]\nmode = \"" +
+           mode + "\"\noptimize = true\nprofile = \"tiny\"\ncopies = 2\n" + extra;
+}
+
+fs::path setup(const test::TempDir& dir, cv::Size size = {33, 26}) {
+    fs::create_directories(dir.path / "output_profiles");
+    test::write_file(dir.path / "output_profiles/tiny.toml", kTinyProfile);
+    write_images(dir.path, size);
+    return dir.path / "job.toml";
+}
+
+// Ink (true) per separation of one rasterised page, inside the image.
+std::vector<cv::Mat1b> raster_ink(const fs::path& pdf, const fs::path& dir, int page, const cv::Rect& image) {
+    fs::create_directories(dir);
+    const auto r = test::run("gs -q -dNOPAUSE -dBATCH -dSAFER -sDEVICE=tiffsep -r600 -sOutputFile='" +
+                             (dir / "p%d.tif").string() + "' '" + pdf.string() + "'");
+    REQUIRE(r.exit_code == 0);
+    std::vector<cv::Mat1b> ink;
+    for (const char* sep : {"Cyan", "Magenta", "Yellow", "Black"}) {
+        const cv::Mat m =
+            cv::imread((dir / ("p" + std::to_string(page) + "(" + sep + ").tif")).string(), cv::IMREAD_GRAYSCALE);
+        REQUIRE(!m.empty());
+        ink.push_back(m(image) < 128);
+    }
+    return ink;
+}
+
+// Ink per C, M, Y from a colour preview (BGR; no cyan ink leaves red, and so on).
+std::vector<cv::Mat1b> preview_ink(const fs::path& png) {
+    const cv::Mat m = cv::imread(png.string(), cv::IMREAD_COLOR);
+    REQUIRE(!m.empty());
+    std::vector<cv::Mat> bgr;
+    cv::split(m, bgr);
+    return {bgr[2] < 128, bgr[1] < 128, bgr[0] < 128};
+}
+
+}  // namespace
+
+TEST_CASE("a colour magic sheet prints exactly what its previews show, and its stacks reveal the secrets",
+          "[job][magic_sheet]") {
+    test::TempDir dir;
+    const fs::path job = setup(dir);
+    test::write_file(job, job_text());
+    const auto r = test::tessera("run '" + job.string() + "' --quiet");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const fs::path out = dir.path / "out";
+    for (const char* f : {"ms-common.pdf", "ms-share1.pdf", "ms-share2.pdf", "ms-common.png", "ms-share1.png",
+                          "ms-share2.png", "ms-stack1.png", "ms-stack2.png", "ms.report.json"})
+        CHECK(fs::exists(out / f));
+
+    const auto profile = tessera::print::read_output_profile(dir.path / "output_profiles/tiny.toml");
+    const auto layout = tessera::print::share_layout(profile, {33, 26}, 1, {});
+    const cv::Rect image(layout.image_left_px, layout.image_top_px, layout.image_width_px, layout.image_height_px);
+    const auto common = raster_ink(out / "ms-common.pdf", dir.path / "r0", 2, image);
+    const auto share1 = raster_ink(out / "ms-share1.pdf", dir.path / "r1", 1, image);
+    const auto common_preview = preview_ink(out / "ms-common.png"), share1_preview = preview_ink(out / "ms-share1.png");
+    const auto stack_preview = preview_ink(out / "ms-stack1.png");
+    for (int c = 0; c < 3; ++c) {
+        INFO("plane " << c);
+        CHECK(cv::countNonZero(common[c] != common_preview[c]) == 0);
+        CHECK(cv::countNonZero(share1[c] != share1_preview[c]) == 0);
+        // Light passes where neither sheet has ink: the stack is the union of the inks.
+        CHECK(cv::countNonZero((common[c] | share1[c]) != stack_preview[c]) == 0);
+    }
+    CHECK(cv::countNonZero(common[3]) == 0);  // colour sheets leave K empty
+
+    const std::string report = test::read_file(out / "ms.report.json");
+    for (const char* key : {"\"without_optimization\"", "\"with_optimization\"", "\"mssim\"", "\"psnr_db\"",
+                            "\"leakage_bits_per_block\"", "\"secret_correlation\""})
+        CHECK(report.find(key) != std::string::npos);
+    const std::regex mssim(
+        "\"without_optimization\": \\{\"mssim\": ([0-9.]+).*?\"with_optimization\": \\{\"mssim\": ([0-9.]+)");
+    std::smatch m;
+    REQUIRE(std::regex_search(report, m, mssim));
+    CHECK(std::stod(m[2]) > std::stod(m[1]));
+}
+
+TEST_CASE("magic sheet runs are byte-identical", "[job][magic_sheet]") {
+    test::TempDir dir;
+    const fs::path job = setup(dir, {24, 18});
+    test::write_file(job, job_text("", "gray"));
+    REQUIRE(test::tessera("run '" + job.string() + "' --quiet --out '" + (dir.path / "a").string() + "'").exit_code ==
+            0);
+    REQUIRE(test::tessera("run '" + job.string() + "' --quiet --jobs 1 --out '" + (dir.path / "b").string() + "'")
+                .exit_code == 0);
+    const auto files = test::list_files(dir.path / "a");
+    CHECK(files.size() == 9);
+    CHECK(files == test::list_files(dir.path / "b"));
+    for (const auto& f : files) CHECK(test::read_file(dir.path / "a" / f) == test::read_file(dir.path / "b" / f));
+}
+
+TEST_CASE("bad magic sheets give one positioned line, exit 2 and no output", "[job][magic_sheet][errors]") {
+    test::TempDir dir;
+    const fs::path job = setup(dir);
+    test::write_file(dir.path / "corrupt.png", "\x89PNG\r\n\x1a\n this is not a PNG");
+    cv::Mat odd(27, 33, CV_8UC3, cv::Scalar(1, 2, 3));
+    write_png(dir.path / "other-size.png", odd);
+    cv::Mat big(300, 300, CV_8UC3, cv::Scalar(1, 2, 3));
+    write_png(dir.path / "big.png", big);
+    auto with = [](std::string text, const std::string& from, const std::string& to) {
+        return text.replace(text.find(from), from.size(), to);
+    };
+    struct Case {
+        const char* what;
+        std::string job;
+        int line;
+        const char* word;
+    };
+    const std::vector<Case> cases = {
+        {"missing image", with(job_text(), "cover2.png", "nope.png"), 8, "no such file"},
+        {"corrupt PNG", with(job_text(), "secret2.png", "corrupt.png"), 9, "cannot read image"},
+        {"mismatched sizes", with(job_text(), "cover1.png", "other-size.png"), 8, "one size"},
+        {"too big for the page",
+         with(job_text(),
+              "\"common.png\"\nshares = [\"cover1.png\", \"cover2.png\"]\nsecrets = [\"secret1.png\", \"secret2.png\"]",
+              "\"big.png\"\nshares = [\"big.png\", \"big.png\"]\nsecrets = [\"big.png\", \"big.png\"]"),
+         12, "largest input that fits"},
+        {"dots_per_subpixel = 0", job_text("dots_per_subpixel = 0\n"), 14, "dots_per_subpixel"},
+        {"too few secrets", with(job_text(), "\"secret1.png\", \"secret2.png\"", "\"secret1.png\""), 9,
+         "one secret per share"},
+        {"unknown mode", with(job_text(), "\"color\"", "\"sepia\""), 10, "expected one of"},
+        {"unknown key", job_text("size = 3\n"), 14, "unknown key 'size'"},
+        {"unknown profile", with(job_text(), "\"tiny\"", "\"huge\""), 12, "no output profile"},
+        {"dpi off the grid", job_text("dpi = 601\n"), 14, "whole device pixels"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.what << "\n" << c.job);
+        test::write_file(job, c.job);
+        const auto before = test::list_files(dir.path);
+        const auto r = test::tessera("run '" + job.string() + "' --quiet");
+        INFO("stderr: " << r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        const std::regex positioned("^" + job.string() + ":(\\d+):\\d+: .+\n$");
+        std::smatch m;
+        const bool has_pos = std::regex_match(r.err, m, positioned);
+        CHECK(has_pos);
+        if (has_pos) CHECK(std::stoi(m[1]) == c.line);
+        CHECK(r.err.find(c.word) != std::string::npos);
+        CHECK(test::list_files(dir.path) == before);
+    }
+}

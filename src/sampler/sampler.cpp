@@ -366,14 +366,21 @@ void Sampler::accept(const Trial& t) {
 }
 
 std::vector<Sample> Sampler::run() {
-    // Algorithm 1, lines 7–9: the first sample, uniform in the domain.
-    Trial first;
-    first.cls = next_class();
-    draw_direction(first.cls, first);
-    first.x = rng_.uniform(0, domain_.width);
-    first.y = rng_.uniform(0, domain_.height);
-    first.shape = kernel::shape(t_.a[first.cls], t_.b[first.cls], first.c, first.s);
-    if (!self_conflict(first)) accept(first);  // only a tile smaller than the proxy rejects it
+    // Algorithm 1, lines 7–9: the first sample, uniform in the domain. Only a tile smaller
+    // than the proxy rejects it (it meets its own images); up to k tries, since at some
+    // angles an elongated proxy may still fit.
+    for (int attempt = 0; attempt < options_.k && s_.hot.empty(); ++attempt) {
+        Trial first;
+        first.cls = next_class_;
+        draw_direction(first.cls, first);
+        first.x = rng_.uniform(0, domain_.width);
+        first.y = rng_.uniform(0, domain_.height);
+        first.shape = kernel::shape(t_.a[first.cls], t_.b[first.cls], first.c, first.s);
+        if (!self_conflict(first)) accept(first);
+    }
+    if (s_.hot.empty())
+        throw Error("the tile is too small for the elements of class " + std::to_string(next_class_) +
+                    ": with its spacing, an element would overlap its own copies in the neighbouring tiles");
 
     std::vector<std::int32_t> active;
     if (!s_.hot.empty()) active.push_back(0);

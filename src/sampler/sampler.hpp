@@ -27,7 +27,8 @@ struct Options {
 // the ratios (fill-rate class choice, eq. 3.8); no two raw proxies overlap, across the
 // tile's edges and corners too when the domain is toroidal. A non-toroidal domain keeps
 // proxy centres inside it (proxies may cross its border). Throws tessera::Error on bad
-// parameters (no classes, sizes or ratios <= 0, spacing < 1, empty domain).
+// parameters (no classes, sizes or ratios <= 0, spacing < 1, empty domain) and when not
+// one element fits (a toroidal tile smaller than the first class's exclusion zone).
 std::vector<Sample> sample(const Domain& domain, const std::vector<ClassParams>& classes, Rng& rng,
                            const Options& options = {});
 

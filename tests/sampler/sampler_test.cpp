@@ -236,6 +236,10 @@ TEST_CASE("bad parameters throw tessera::Error", "[sampler]") {
     tight.spacing = 0.5;
     CHECK_THROWS_AS(sample({10, 10, true}, {tight}, rng), tessera::Error);
     CHECK_THROWS_AS(sample({1e6, 1e6, true}, {circle(0.01)}, rng), tessera::Error);
+    // A tile smaller than the proxy: every copy would overlap its neighbours'.
+    CHECK_THROWS_AS(sample({3, 3, true}, {circle(10)}, rng), tessera::Error);
+    // Without wrap one element fits, however big.
+    CHECK(sample({3, 3, false}, {circle(10)}, rng).size() == 1);
 }
 
 TEST_CASE("progress is reported, ending with the final count", "[sampler]") {

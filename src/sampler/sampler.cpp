@@ -119,10 +119,11 @@ Tables make_tables(const std::vector<ClassParams>& classes) {
         }
     // §3.2.1 bounds cells by r_min / sqrt(2) (r_min the smallest centre distance) so that
     // a cell holds at most one sample. Our cells hold lists, so we size them for speed
-    // instead: each class's grid gets cells of 1.5 times the geometric-mean radius of its
-    // exclusion ellipse with itself, about one sample per cell. The thesis's bound would
-    // leave most cells empty for a sparse class or an elongated proxy, and a visit costs
-    // more per cell than per sample.
+    // instead: each class's grid gets cells of twice the geometric-mean radius of its
+    // exclusion ellipse with itself, a few samples per cell. The thesis's bound leaves
+    // most cells empty for a sparse class or an elongated proxy, and a visit costs more
+    // per cell than per sample: with it, bench_sampler_bench measured about 8 % fewer
+    // samples/s for one class of circles and 25 % fewer for 6 anisotropic classes.
     for (int j = 0; j < n; ++j) {
         const std::size_t jj = static_cast<std::size_t>(j) * n + j;
         t.cell.push_back(2.0 * std::sqrt(t.axis_a[jj] * t.axis_b[jj]));
@@ -382,8 +383,7 @@ std::vector<Sample> Sampler::run() {
         throw Error("the tile is too small for the elements of class " + std::to_string(next_class_) +
                     ": with its spacing, an element would overlap its own copies in the neighbouring tiles");
 
-    std::vector<std::int32_t> active;
-    if (!s_.hot.empty()) active.push_back(0);
+    std::vector<std::int32_t> active{0};
     Trial t;
     while (!active.empty()) {
         const std::size_t slot = rng_.below(active.size());

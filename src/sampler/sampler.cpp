@@ -256,17 +256,19 @@ bool Sampler::generate_trial(std::int32_t p, Trial& t) {
     const bool same_frame = (pc == t.c && ps == t.s) || A == B;
     double dx, dy;
     for (;;) {
+        // Both coordinates and two coin flips from one draw: 31 random bits each are ample
+        // for a position.
         double ux, uy, r2;
+        std::uint64_t bits;
         do {
-            // Both coordinates from one draw: 32 random bits each are ample for a position.
-            const std::uint64_t bits = rng_.next();
-            ux = static_cast<double>(bits >> 32) * (3.0 / 4294967296.0) - 1.5;
-            uy = static_cast<double>(bits & 0xFFFFFFFFu) * (3.0 / 4294967296.0) - 1.5;
+            bits = rng_.next();
+            ux = static_cast<double>(bits >> 33) * (3.0 / 2147483648.0) - 1.5;
+            uy = static_cast<double>((bits >> 2) & 0x7FFFFFFFu) * (3.0 / 2147483648.0) - 1.5;
             r2 = ux * ux + uy * uy;
         } while (r2 < 1 || r2 >= 2.25);
         // The union of the two annuli {1 <= d < 1.5} in p's and in t's frame (equal areas):
         // draw from either with probability 1/2, keep a point in both with probability 1/2.
-        const bool in_t_frame = !same_frame && (rng_.next() & 1);
+        const bool in_t_frame = !same_frame && (bits & 1);
         const double fc = in_t_frame ? t.c : pc, fs = in_t_frame ? t.s : ps;
         dx = fc * A * ux - fs * B * uy;
         dy = fs * A * ux + fc * B * uy;
@@ -274,7 +276,7 @@ bool Sampler::generate_trial(std::int32_t p, Trial& t) {
         const double d2 = in_t_frame ? kernel::metric_d2(dx, dy, pc, ps, t_.inv_a2[pair], t_.inv_b2[pair])
                                      : kernel::metric_d2(dx, dy, t.c, t.s, t_.inv_a2[pair], t_.inv_b2[pair]);
         if (d2 < 1) continue;
-        if (d2 < 2.25 && (rng_.next() & 1)) continue;
+        if (d2 < 2.25 && (bits & 2)) continue;
         break;
     }
     t.dx = dx, t.dy = dy;

@@ -153,7 +153,7 @@ TEST_CASE("toroidal conflicts are checked across every edge and corner", "[sampl
                                            ellipse(2, 0.7, 1, Orientation::Fixed, 45)};
     const Domain d{25, 18, true};
     int edge[4] = {}, corner[4] = {};  // left, right, bottom, top; the four corners
-    for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    for (std::uint64_t seed = 0; seed < 40; ++seed) {
         Rng rng(seed);
         const auto s = sample(d, classes, rng);
         CHECK(brute_force_overlaps(s, d) == 0);
@@ -165,8 +165,8 @@ TEST_CASE("toroidal conflicts are checked across every edge and corner", "[sampl
         }
     }
     for (int i = 0; i < 4; ++i) {
-        CHECK(edge[i] > 20);   // every edge and every corner was exercised
-        CHECK(corner[i] > 2);
+        CHECK(edge[i] > 60);   // every edge and every corner was exercised (expected ~130, ~20)
+        CHECK(corner[i] > 8);
     }
     // Without the wrap the same kind of set does overlap across the edges: the check bites.
     Rng rng(3);

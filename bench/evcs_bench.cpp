@@ -1,5 +1,6 @@
 // Magic Sheet timing and quality on the shared test images (thesis Tables 5.2-5.4 sizes):
-// 512x512 grey, 600x375 colour, 200x200 binary; encoding alone and with optimisation.
+// 512x512 grey, 600x375 colour, 200x200 binary; encoding alone and with optimisation, with
+// both halftoning methods, and the optimiser on one thread for comparison.
 // Usage: bench_evcs_bench [SHARED_DIR] [THREADS]
 #include <cstdio>
 #include <cstdlib>
@@ -27,9 +28,10 @@ static cv::Mat load(const std::string& name, SheetMode mode, cv::Size size) {
 }
 
 static void run(const char* title, SheetMode mode, cv::Size size, const char* common, const char* c1, const char* c2,
-                const char* s1, const char* s2, int threads) {
+                const char* s1, const char* s2, int threads, Halftone halftone = Halftone::ostromoukhov) {
     MagicSheetInputs in;
     in.mode = mode;
+    in.halftone = halftone;
     in.common = load(common, mode, size);
     in.covers = {load(c1, mode, size), load(c2, mode, size)};
     in.secrets = {load(s1, mode, size), load(s2, mode, size)};
@@ -41,8 +43,12 @@ static void run(const char* title, SheetMode mode, cv::Size size, const char* co
     for (int r = 0; r < 3; ++r) encode = std::min(encode, make_magic_sheets(in, false, opt, rng).report.encode_seconds);
     const MagicSheetSet set = make_magic_sheets(in, true, opt, rng);
     const MagicSheetReport& rep = set.report;
-    std::printf("%s %dx%d: encode %.3f s, optimise %.3f s (total %.3f s), optimising/encoding = %.1fx\n", title,
-                size.width, size.height, encode, rep.optimise_seconds, rep.encode_seconds + rep.optimise_seconds,
+    opt.threads = 1;
+    const double one_thread = make_magic_sheets(in, true, opt, rng).report.optimise_seconds;
+    std::printf("%s %dx%d%s: encode %.3f s, optimise %.3f s (total %.3f s; optimise on 1 thread %.3f s), "
+                "optimising/encoding = %.1fx\n",
+                title, size.width, size.height, halftone == Halftone::zhou_fang ? " (Zhou-Fang)" : "", encode,
+                rep.optimise_seconds, rep.encode_seconds + rep.optimise_seconds, one_thread,
                 (rep.encode_seconds + rep.optimise_seconds) / encode);
     const char* names[] = {"Sc", "S1", "S2"};
     for (std::size_t k = 0; k < rep.unoptimised.size(); ++k)
@@ -59,5 +65,9 @@ int main(int argc, char** argv) {
     run("grey", SheetMode::gray, {512, 512}, "camera.png", "moon.png", "astronaut.png", "text.png", "horse.png", threads);
     run("colour", SheetMode::color, {600, 375}, "coffee.png", "chelsea.png", "astronaut.png", "horse.png", "text.png",
         threads);
+    run("grey", SheetMode::gray, {512, 512}, "camera.png", "moon.png", "astronaut.png", "text.png", "horse.png", threads,
+        Halftone::zhou_fang);
+    run("colour", SheetMode::color, {600, 375}, "coffee.png", "chelsea.png", "astronaut.png", "horse.png", "text.png",
+        threads, Halftone::zhou_fang);
     run("binary", SheetMode::binary, {200, 200}, "text.png", "page.png", "horse.png", "camera.png", "astronaut.png", threads);
 }

@@ -54,15 +54,18 @@ std::vector<double> xlog2x_table(int n) {
     return t;
 }
 
-double information_change(const PatternCounts& n, bool c, bool s, int p0, int p, const std::vector<double>& xlog2x) {
-    if (p == p0) return 0;
-    // Only the n_csp and n_cp terms of blocks * I change.
-    auto step = [&](double x, int d) {
-        const auto i = static_cast<std::size_t>(x);
-        return xlog2x[i + d] - xlog2x[i];
-    };
-    const double n_cp0 = n[c][0][p0] + n[c][1][p0], n_cp = n[c][0][p] + n[c][1][p];
-    return step(n[c][s][p], 1) + step(n[c][s][p0], -1) - step(n_cp, 1) - step(n_cp0, -1);
+// Only the n_csp and n_cp terms of blocks * I = sum f(n_csp) - sum f(n_cp) - ... change.
+static double step(const std::vector<double>& xlog2x, double x, int d) {
+    const auto i = static_cast<std::size_t>(x);
+    return xlog2x[i + d] - xlog2x[i];
+}
+
+double information_added(const PatternCounts& n, bool c, bool s, int p, const std::vector<double>& xlog2x) {
+    return step(xlog2x, n[c][s][p], 1) - step(xlog2x, n[c][0][p] + n[c][1][p], 1);
+}
+
+double information_removed(const PatternCounts& n, bool c, bool s, int p0, const std::vector<double>& xlog2x) {
+    return step(xlog2x, n[c][s][p0], -1) - step(xlog2x, n[c][0][p0] + n[c][1][p0], -1);
 }
 
 double leakage_bits(const BinaryInputs& in, const BlockShares& shares) {

@@ -25,8 +25,11 @@ double conditional_information(const PatternCounts& n);
 // x log2 x for x = 0 .. n, to evaluate information_change on counts up to n - 1 quickly.
 std::vector<double> xlog2x_table(int n);
 // The exact change of blocks * I (uncorrected, in bits) when one block of cover c and secret s
-// changes from pattern p0 to p; xlog2x from xlog2x_table, covering every count in n plus one.
-double information_change(const PatternCounts& n, bool c, bool s, int p0, int p, const std::vector<double>& xlog2x);
+// changes from pattern p0 to p != p0: information_added(p) + information_removed(p0), the
+// parts of adding a block with p and of removing one with p0 (they touch different counts).
+// xlog2x from xlog2x_table, covering every count in n plus one.
+double information_added(const PatternCounts& n, bool c, bool s, int p, const std::vector<double>& xlog2x);
+double information_removed(const PatternCounts& n, bool c, bool s, int p0, const std::vector<double>& xlog2x);
 // The largest leakage of any sheet (common or share) about any secret, in bits per block.
 double leakage_bits(const BinaryInputs& in, const BlockShares& shares);
 

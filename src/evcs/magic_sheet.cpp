@@ -37,12 +37,14 @@ struct Plane {
     cv::Mat1b bits;
 };
 
-Plane make_plane(const cv::Mat1f& tone, SheetMode mode) {
+Plane make_plane(const cv::Mat1f& tone, const MagicSheetInputs& in, Rng rng) {
     Plane p{tone, {}};
-    if (mode == SheetMode::binary) {
+    if (in.mode == SheetMode::binary) {
         p.bits = tone >= 0.5f;
         p.bits /= 255;
         p.tone = sheet_tone(p.bits);
+    } else if (in.halftone == Halftone::zhou_fang) {
+        p.bits = halftone_zhou_fang(tone, rng);
     } else {
         p.bits = halftone_ostromoukhov(tone);
     }
@@ -138,12 +140,14 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
     for (std::size_t ch = 0; ch < channels; ++ch) {
         BinaryInputs b;
         std::vector<cv::Mat1f> tones;
+        // Each image plane halftones with its own stream (only Zhou-Fang draws from it).
+        auto plane_rng = [&](std::size_t image) { return rng.derive(1000 + 16 * image + ch); };
         for (std::size_t k = 0; k <= n; ++k) {
-            const Plane p = make_plane(cover_planes[k][ch], in.mode);
+            const Plane p = make_plane(cover_planes[k][ch], in, plane_rng(k));
             (k == 0 ? b.common : b.covers.emplace_back()) = p.bits;
             tones.push_back(p.tone);
         }
-        for (std::size_t i = 0; i < n; ++i) b.secrets.push_back(make_plane(secret_planes[i][ch], in.mode).bits);
+        for (std::size_t i = 0; i < n; ++i) b.secrets.push_back(make_plane(secret_planes[i][ch], in, plane_rng(n + 1 + i)).bits);
         Rng channel_rng = rng.derive(ch);
         encoded.push_back(encode_evcs(b, channel_rng));
         bits.push_back(std::move(b));

@@ -13,12 +13,16 @@
 namespace tessera::evcs {
 
 enum class SheetMode { binary, gray, color };
+// Ostromoukhov (the thesis) or Zhou-Fang threshold modulation (halftone.hpp); binary inputs
+// are thresholded instead.
+enum class Halftone { ostromoukhov, zhou_fang };
 SheetMode parse_sheet_mode(const std::string& text);  // throws std::invalid_argument
 const char* to_string(SheetMode mode);
 
 // Images in [0, 1], CV_32FC1 (binary, gray) or CV_32FC3 RGB (color), all of one size.
 struct MagicSheetInputs {
     SheetMode mode = SheetMode::gray;
+    Halftone halftone = Halftone::ostromoukhov;
     cv::Mat common;
     std::vector<cv::Mat> covers;
     std::vector<cv::Mat> secrets;

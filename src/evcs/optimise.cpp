@@ -98,7 +98,9 @@ public:
             active_ = cv::Mat1b(in_.common.size(), std::uint8_t(1));
             first_sweep_ = false;
         } else {
-            const int r = kAutoRadius / 2 + 1;
+            // A change moves corr within kAutoRadius pixels: blocks up to 2 away (and the
+            // coherence term's neighbours, 1 away).
+            const int r = (kAutoRadius + 1) / 2;
             cv::dilate(changed_, active_, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}));
         }
         changed_ = cv::Mat1b(in_.common.size(), std::uint8_t(0));
@@ -134,7 +136,18 @@ private:
     }
 
     // Energy change of giving sheet k pattern p at block (bx, by).
-    float delta(const Sheet& s, const PatternCounts* counts, int bx, int by, Pattern p) const {
+    // What removing the block's current pattern from the strip's counts does to the leakage.
+    float leak_removed(const Sheet& s, const PatternCounts* counts, int bx, int by) const {
+        if (opt_.leakage_weight <= 0) return 0;
+        const bool c = (*s.cover_bits)(by, bx) != 0;
+        double leak = 0;
+        for (std::size_t j = 0; j < s.secrets.size(); ++j)
+            leak += information_removed(counts[j], c, (*s.secrets[j])(by, bx) != 0, (*s.patterns)(by, bx), xlog2x_);
+        return static_cast<float>(opt_.leakage_weight * leak);
+    }
+
+    // Energy change of giving the sheet pattern p at block (bx, by); removed = leak_removed().
+    float delta(const Sheet& s, const PatternCounts* counts, int bx, int by, Pattern p, float removed) const {
         const Pattern p0 = (*s.patterns)(by, bx);
         if (p == p0) return 0.f;
         const float* top = &s.corr(2 * by, 2 * bx);
@@ -144,10 +157,10 @@ private:
         for (int b = 0; b < 4; ++b) e += 2 * static_cast<float>((p >> b & 1) - (p0 >> b & 1)) * corr[b];
         if (opt_.leakage_weight > 0) {
             const bool c = (*s.cover_bits)(by, bx) != 0;
-            float leak = 0;
+            double leak = 0;
             for (std::size_t j = 0; j < s.secrets.size(); ++j)
-                leak += static_cast<float>(information_change(counts[j], c, (*s.secrets[j])(by, bx) != 0, p0, p, xlog2x_));
-            e += static_cast<float>(opt_.leakage_weight) * leak;
+                leak += information_added(counts[j], c, (*s.secrets[j])(by, bx) != 0, p, xlog2x_);
+            e += static_cast<float>(opt_.leakage_weight * leak) + removed;
         }
         if (opt_.coherence_weight > 0) e += static_cast<float>(opt_.coherence_weight) * (coherence(s, bx, by, p) - coherence(s, bx, by, p0));
         return e;
@@ -218,11 +231,15 @@ private:
         energies.resize(n);
         const std::size_t secrets = in_.secrets.size();
         auto counts = [&](std::size_t k) { return &st.counts[k * secrets]; };
-        for (std::size_t i = 0; i < n; ++i)
-            for (Pattern p : lut.blocks(in_.covers[i](by, bx) != 0)) energies[i][p] = delta(sheets_[i + 1], counts(i + 1), bx, by, p);
+        for (std::size_t i = 0; i < n; ++i) {
+            const float removed = leak_removed(sheets_[i + 1], counts(i + 1), bx, by);
+            for (Pattern p : lut.blocks(in_.covers[i](by, bx) != 0))
+                energies[i][p] = delta(sheets_[i + 1], counts(i + 1), bx, by, p, removed);
+        }
+        const float common_removed = leak_removed(sheets_[0], counts(0), bx, by);
         float common_energy[6];
         for (std::size_t c = 0; c < commons.size(); ++c) {
-            float e = delta(sheets_[0], counts(0), bx, by, commons[c]);
+            float e = delta(sheets_[0], counts(0), bx, by, commons[c], common_removed);
             for (std::size_t i = 0; i < n; ++i) {
                 const auto& options = lut.partners(commons[c], in_.covers[i](by, bx) != 0, in_.secrets[i](by, bx) != 0);
                 float best = energies[i][options[0]];

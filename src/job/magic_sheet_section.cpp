@@ -61,6 +61,7 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
     const evcs::MagicSheetReport& r = set.report;
     std::ostringstream o;
     o << "{\n  \"name\": " << json_string(job.name) << ",\n  \"mode\": \"" << evcs::to_string(job.inputs.mode)
+      << "\",\n  \"halftone\": \"" << (job.inputs.halftone == evcs::Halftone::zhou_fang ? "zhou-fang" : "ostromoukhov")
       << "\",\n  \"input_size\": [" << job.inputs.common.cols << ", " << job.inputs.common.rows << "],\n"
       << "  \"optimized\": " << (job.optimize ? "true" : "false")
       << ",\n  \"profile\": " << json_string(job.profile.name) << ",\n  \"dpi\": " << job.profile.dpi
@@ -101,6 +102,10 @@ MagicSheetJob parse_magic_sheet(TableReader& t, const std::string& name) {
     const auto mode = t.choice("mode", {"binary", "gray", "color"}).value_or("gray");
     job.inputs.mode = evcs::parse_sheet_mode(mode);
     const bool color = job.inputs.mode == evcs::SheetMode::color;
+    const auto halftone = t.choice("halftone", {"ostromoukhov", "zhou-fang"}).value_or("ostromoukhov");
+    t.require(job.inputs.mode != evcs::SheetMode::binary || !t.has("halftone"), "halftone",
+              "does not apply to mode = 'binary' (binary images are not halftoned)");
+    job.inputs.halftone = halftone == "zhou-fang" ? evcs::Halftone::zhou_fang : evcs::Halftone::ostromoukhov;
     const auto common = t.input_file("common");
     t.require(common.has_value(), "common", "is required (the common share's cover image)");
     const std::vector<fs::path> shares = input_files(t, "shares");

@@ -14,7 +14,7 @@ TEST_CASE("information of a pattern that copies the secret is one bit; of an ind
     CHECK(conditional_information(count_patterns(random, cover, secret)) < 0.01);
 }
 
-TEST_CASE("information_change agrees with recounting") {
+TEST_CASE("information added and removed agree with recounting") {
     cv::Mat1b cover(20, 20), secret(20, 20), patterns(20, 20);
     cv::randu(cover, 0, 2);
     cv::randu(secret, 0, 2);
@@ -24,7 +24,7 @@ TEST_CASE("information_change agrees with recounting") {
     const auto table = xlog2x_table(401);
     const bool c = cover(5, 7) != 0, s = secret(5, 7) != 0;
     const int p0 = patterns(5, 7), p = (p0 + 5) % 16;
-    const double predicted = information_change(n, c, s, p0, p, table);
+    const double predicted = information_added(n, c, s, p, table) + information_removed(n, c, s, p0, table);
     // blocks * I without the bias correction, from the definition.
     auto raw = [](const cv::Mat1b& pat, const cv::Mat1b& cov, const cv::Mat1b& sec) {
         const PatternCounts m = count_patterns(pat, cov, sec);

@@ -6,6 +6,7 @@
 
 #include "evcs/halftone.hpp"
 #include "evcs/leakage.hpp"
+#include "evcs/parallel.hpp"
 #include "evcs/quality.hpp"
 
 namespace tessera::evcs {
@@ -103,12 +104,13 @@ std::vector<SheetPlanes> expand(const std::vector<BlockShares>& channels) {
     return sheets;
 }
 
-std::vector<SheetFigures> figures(const std::vector<SheetPlanes>& sheets, const std::vector<cv::Mat1f>& cover_luma) {
-    std::vector<SheetFigures> out;
-    for (std::size_t k = 0; k < sheets.size(); ++k) {
+std::vector<SheetFigures> figures(const std::vector<SheetPlanes>& sheets, const std::vector<cv::Mat1f>& cover_luma,
+                                  int threads) {
+    std::vector<SheetFigures> out(sheets.size());
+    parallel_for(static_cast<int>(sheets.size()), threads, [&](int k) {
         const Quality q = sheet_quality(sheet_luma(sheets[k]), cover_luma[k]);
-        out.push_back({q.mssim, q.psnr_db});
-    }
+        out[k] = {q.mssim, q.psnr_db};
+    });
     return out;
 }
 
@@ -163,7 +165,7 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
         cover_luma.push_back(luma(planes));
     }
     set.sheets = expand(encoded);
-    set.report.unoptimised = figures(set.sheets, cover_luma);
+    set.report.unoptimised = figures(set.sheets, cover_luma, options.threads);
     set.report.leakage_unoptimised = leakage(bits, encoded);
 
     if (optimise) {
@@ -172,7 +174,7 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
             optimise_shares(bits[ch], channel_tones[ch], encoded[ch], options, rng.derive(100 + ch));
         set.report.optimise_seconds = seconds_since(t1);
         set.sheets = expand(encoded);
-        set.report.optimised = figures(set.sheets, cover_luma);
+        set.report.optimised = figures(set.sheets, cover_luma, options.threads);
         set.report.leakage_optimised = leakage(bits, encoded);
     }
 

@@ -65,7 +65,7 @@ public:
               const OptimiseOptions& opt)
         : in_(in), opt_(opt), auto_(autocorrelation_taps()) {
         sheets_.resize(1 + shares.shares.size());
-        for (std::size_t k = 0; k < sheets_.size(); ++k) {
+        parallel_for(static_cast<int>(sheets_.size()), opt.threads, [&](int k) {
             Sheet& s = sheets_[k];
             s.patterns = k == 0 ? &shares.common : &shares.shares[k - 1];
             s.cover_bits = k == 0 ? &in.common : &in.covers[k - 1];
@@ -76,7 +76,7 @@ public:
             const cv::Mat k1(static_cast<int>(auto_.size()), 1, CV_32F, auto_.data());
             cv::sepFilter2D(s.subpixels - s.target, s.corr, CV_32F, k1, k1, cv::Point(-1, -1), 0, cv::BORDER_CONSTANT);
             for (const cv::Mat1b& secret : in.secrets) s.secrets.push_back(&secret);
-        }
+        });
         // sum_ij d_i d_j (g*g)(m_i - m_j) for every change d = p - p0 of a block.
         for (int p0 = 0; p0 < 16; ++p0)
             for (int p = 0; p < 16; ++p) {

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "evcs/parallel.hpp"
 #include "job/image_input.hpp"
 
 namespace fs = std::filesystem;
@@ -168,18 +170,23 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
     const evcs::MagicSheetSet set =
         evcs::make_magic_sheets(job.inputs, job.optimize, options, context.rng("magic_sheet", job.name));
 
-    // Everything is produced in memory first, so a failure leaves no partial set behind.
-    std::vector<std::pair<fs::path, std::string>> files;
+    // Everything is produced in memory first (one file per task, on every core), so a failure
+    // leaves no partial set behind.
+    std::vector<std::pair<fs::path, std::function<std::string()>>> tasks;
     for (std::size_t k = 0; k < set.sheets.size(); ++k) {
         const std::string stem = job.name + "-" + sheet_name(k);
-        files.emplace_back(context.output(stem, ".pdf"), print::share_pdf(set.sheets[k], job.layout, job.profile,
-                                                                          job.name + ": " + sheet_name(k), job.copies));
-        files.emplace_back(context.output(stem, ".png"), png_bytes(set.sheets[k]));
+        tasks.emplace_back(context.output(stem, ".pdf"), [&, k] {
+            return print::share_pdf(set.sheets[k], job.layout, job.profile, job.name + ": " + sheet_name(k), job.copies);
+        });
+        tasks.emplace_back(context.output(stem, ".png"), [&, k] { return png_bytes(set.sheets[k]); });
     }
     for (std::size_t i = 0; i < set.stacks.size(); ++i)
-        files.emplace_back(context.output(job.name + "-stack" + std::to_string(i + 1), ".png"),
-                           png_bytes(set.stacks[i]));
-    files.emplace_back(context.output(job.name, ".report.json"), report_json(job, set));
+        tasks.emplace_back(context.output(job.name + "-stack" + std::to_string(i + 1), ".png"),
+                           [&, i] { return png_bytes(set.stacks[i]); });
+    tasks.emplace_back(context.output(job.name, ".report.json"), [&] { return report_json(job, set); });
+    std::vector<std::pair<fs::path, std::string>> files(tasks.size());
+    evcs::parallel_for(static_cast<int>(tasks.size()), options.threads,
+                       [&](int t) { files[t] = {tasks[t].first, tasks[t].second()}; });
     for (const auto& [path, bytes] : files) write_file_atomic(path, bytes);
 }
 

@@ -169,6 +169,8 @@ TEST_CASE("bad magic sheets give one positioned line, exit 2 and no output", "[j
         {"unknown key", job_text("size = 3\n"), 14, "unknown key 'size'"},
         {"unknown profile", with(job_text(), "\"tiny\"", "\"huge\""), 12, "no output profile"},
         {"dpi off the grid", job_text("dpi = 601\n"), 14, "whole device pixels"},
+        {"halftone for binary images", job_text("halftone = \"zhou-fang\"\n", "binary"), 14, "does not apply"},
+        {"unknown halftone", job_text("halftone = \"floyd\"\n"), 14, "expected one of"},
     };
     for (const auto& c : cases) {
         INFO(c.what << "\n" << c.job);

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "core/atomic_file.hpp"
-#include "job/samples_csv.hpp"
+#include "sampler/samples_csv.hpp"
 
 namespace tessera::job {
 
@@ -81,6 +81,7 @@ void parse_class(TableReader& c, TileJob& tile) {
 TileJob parse_tile(TableReader& t, const std::string& name) {
     TileJob tile;
     tile.name = name;
+    tile.pos = t.pos();
     const auto size_mm = t.numbers("size_mm", 2);
     const auto size_in = t.numbers("size_in", 2);
     t.require(size_mm || size_in, "size_mm", "is required (or size_in): the tile's [width, height]");
@@ -140,14 +141,19 @@ void run_tile(const TileJob& tile, const Context& context) {
     sampler::Options options;
     if (context.progress)
         options.progress = [&](std::size_t n) { std::cerr << "\r" << tile.name << ": " << n << " elements placed" << std::flush; };
-    const std::vector<sampler::Sample> samples = sampler::sample(domain, tile.params, rng, options);
+    std::vector<sampler::Sample> samples;
+    try {
+        samples = sampler::sample(domain, tile.params, rng, options);
+    } catch (const Error& e) {  // e.g. an element too big for its tile: point at the tile
+        throw Error("tile '" + tile.name + "': " + e.message(), tile.pos);
+    }
     if (context.progress) std::cerr << "\n";
 
     std::vector<print::Placement> placements;
     placements.reserve(samples.size());
     for (const auto& s : samples) placements.push_back({s.p.x, s.p.y, s.angle_rad, s.cls});
     print::write_tile(tile.spec, tile.classes, placements, context.output(tile.name, ""), tile.formats);
-    if (tile.export_samples) write_file_atomic(context.output(tile.name, ".samples.csv"), samples_csv(samples));
+    if (tile.export_samples) write_file_atomic(context.output(tile.name, ".samples.csv"), sampler::format_samples_csv(samples));
 }
 
 }  // namespace tessera::job

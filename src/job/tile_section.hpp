@@ -14,6 +14,7 @@ namespace tessera::job {
 
 struct TileJob {
     std::string name;
+    SourcePos pos;  // of the [[tile]] table, for errors found while sampling
     print::TileSpec spec;
     std::vector<print::TileFormat> formats;
     std::vector<print::TileClass> classes;

@@ -1,8 +1,9 @@
-// Samples CSV reader (the format of design.md's export_samples).
+// Samples CSV reader and writer (the format of design.md's export_samples).
 #include "sampler/samples_csv.hpp"
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +90,18 @@ std::vector<Sample> read_samples_csv(const std::string& path, std::vector<int>* 
     s << f.rdbuf();
     if (f.bad()) throw Error("cannot read the samples file", {path});
     return parse_samples_csv(s.str(), path, lines);
+}
+
+std::string format_samples_csv(const std::vector<Sample>& samples) {
+    std::string out = std::string(kHeader) + "\n";
+    char row[160];
+    for (const auto& s : samples) {
+        // %.17g round-trips doubles, so overlap checks on the CSV see exactly what the sampler saw.
+        std::snprintf(row, sizeof row, "%.17g,%.17g,%d,%.17g,%.17g,%.17g\n", s.p.x, s.p.y, s.cls,
+                      s.angle_rad * 180.0 / M_PI, s.a, s.b);
+        out += row;
+    }
+    return out;
 }
 
 }  // namespace tessera::sampler

@@ -1,5 +1,7 @@
-// Reading the samples CSV of a tile (design.md: header x_mm,y_mm,class,angle_deg,a_mm,b_mm,
-// one row per placed element; the job's export_samples writes it).
+// The samples CSV of a tile (design.md: header x_mm,y_mm,class,angle_deg,a_mm,b_mm, one row
+// per placed element; the job's export_samples writes it). Positions are in the tile (origin
+// top-left, y down, as in the SVG/PDF output); angle_deg is the direction θ of the proxy's a
+// axis: (cos θ, sin θ) in those y-down coordinates; a_mm, b_mm are the raw proxy semi-axes.
 #pragma once
 #include <string>
 #include <string_view>
@@ -18,5 +20,8 @@ std::vector<Sample> parse_samples_csv(std::string_view text, const std::string& 
 
 // Reads and parses a file; a missing or unreadable file is a tessera::Error too.
 std::vector<Sample> read_samples_csv(const std::string& path, std::vector<int>* lines = nullptr);
+
+// The CSV text of samples, every number printed so that it reads back exactly.
+std::string format_samples_csv(const std::vector<Sample>& samples);
 
 }  // namespace tessera::sampler

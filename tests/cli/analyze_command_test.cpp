@@ -4,7 +4,7 @@
 #include <regex>
 
 #include "core/rng.hpp"
-#include "job/samples_csv.hpp"
+#include "sampler/samples_csv.hpp"
 #include "sampler/sampler.hpp"
 #include "support.hpp"
 
@@ -29,7 +29,7 @@ TEST_CASE("analyze reports counts, spacing, overlaps and blue-noise spectrum as 
     const auto samples = sampler::sample({150, 100, true}, classes, rng);
     test::TempDir dir;
     const auto csv = dir.path / "tile.samples.csv";
-    test::write_file(csv, job::samples_csv(samples));
+    test::write_file(csv, sampler::format_samples_csv(samples));
 
     const auto r = test::tessera("analyze " + quote(csv) + " --size 150,100 --json --out " + quote(dir.path / "out"));
     INFO(r.err);

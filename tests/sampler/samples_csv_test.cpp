@@ -47,3 +47,25 @@ TEST_CASE("bad samples CSVs are positioned errors", "[sampler][csv]") {
     CHECK(error_of(h + "1,,0,0,1,1\n") == "s.csv:2:3: y_mm = '' is not a finite number");
     CHECK_THROWS_AS(read_samples_csv("/nonexistent/s.csv"), tessera::Error);
 }
+
+TEST_CASE("written samples CSVs read back exactly", "[sampler][csv]") {
+    std::vector<Sample> in(2);
+    in[0].p = {1.0 / 3, 299.99999999999994};
+    in[0].cls = 0;
+    in[0].angle_rad = 0.1234567890123;
+    in[0].a = 2.5;
+    in[0].b = 1.0 / 7;
+    in[1].p = {1e-9, 7};
+    in[1].cls = 3;
+    in[1].a = in[1].b = 0.75;
+    const auto out = parse_samples_csv(format_samples_csv(in), "w.csv");
+    REQUIRE(out.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        CHECK(out[i].p.x == in[i].p.x);
+        CHECK(out[i].p.y == in[i].p.y);
+        CHECK(out[i].cls == in[i].cls);
+        CHECK(out[i].angle_rad == Approx(in[i].angle_rad).epsilon(1e-15));
+        CHECK(out[i].a == in[i].a);
+        CHECK(out[i].b == in[i].b);
+    }
+}

@@ -38,18 +38,21 @@ static void run(const char* title, SheetMode mode, cv::Size size, const char* co
     OptimiseOptions opt;
     opt.threads = threads;
     tessera::Rng rng(1);
-    // Encoding alone, best of 3 (it is short), then once with optimisation.
-    double encode = 1e9;
-    for (int r = 0; r < 3; ++r) encode = std::min(encode, make_magic_sheets(in, false, opt, rng).report.encode_seconds);
-    const MagicSheetSet set = make_magic_sheets(in, true, opt, rng);
+    // Best of 3 for every figure: the machine is shared, and the minimum is the least disturbed.
+    double encode = 1e9, optimise = 1e9, one_thread = 1e9;
+    MagicSheetSet set;
+    for (int r = 0; r < 3; ++r) {
+        encode = std::min(encode, make_magic_sheets(in, false, opt, rng).report.encode_seconds);
+        set = make_magic_sheets(in, true, opt, rng);
+        optimise = std::min(optimise, set.report.optimise_seconds);
+        OptimiseOptions single = opt;
+        single.threads = 1;
+        one_thread = std::min(one_thread, make_magic_sheets(in, true, single, rng).report.optimise_seconds);
+    }
     const MagicSheetReport& rep = set.report;
-    opt.threads = 1;
-    const double one_thread = make_magic_sheets(in, true, opt, rng).report.optimise_seconds;
-    std::printf("%s %dx%d%s: encode %.3f s, optimise %.3f s (total %.3f s; optimise on 1 thread %.3f s), "
-                "optimising/encoding = %.1fx\n",
-                title, size.width, size.height, halftone == Halftone::zhou_fang ? " (Zhou-Fang)" : "", encode,
-                rep.optimise_seconds, rep.encode_seconds + rep.optimise_seconds, one_thread,
-                (rep.encode_seconds + rep.optimise_seconds) / encode);
+    std::printf("%s %dx%d%s: encode %.3f s, optimise %.3f s (on 1 thread %.3f s), encode + optimise = %.1fx encode\n",
+                title, size.width, size.height, halftone == Halftone::zhou_fang ? " (Zhou-Fang)" : "", encode, optimise,
+                one_thread, (encode + optimise) / encode);
     const char* names[] = {"Sc", "S1", "S2"};
     for (std::size_t k = 0; k < rep.unoptimised.size(); ++k)
         std::printf("  %s MSSIM %.3f -> %.3f (%+.3f)  PSNR %.2f -> %.2f dB\n", names[k], rep.unoptimised[k].mssim,

@@ -1,3 +1,8 @@
+// Magic Sheet sets (thesis ch. 5): inputs halftoned (§5.3.2) or thresholded, colour split
+// into C, M, Y planes that are halftoned and encoded separately (§5.3.4), each plane encoded
+// by Algorithm 3 and optionally optimised (Appendix C.1), then measured by the Tables 5.2 /
+// 5.3 protocol. What differs: one common sheet serves any number of shares (§5.4.4), and the
+// report adds the stacks' correlation with their secrets and the leakage of single sheets.
 #include "evcs/magic_sheet.hpp"
 
 #include <chrono>

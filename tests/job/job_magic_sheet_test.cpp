@@ -108,6 +108,13 @@ TEST_CASE("a colour magic sheet prints exactly what its previews show, and its s
         CHECK(cv::countNonZero(share1[c] != share1_preview[c]) == 0);
         // Light passes where neither sheet has ink: the stack is the union of the inks.
         CHECK(cv::countNonZero((common[c] | share1[c]) != stack_preview[c]) == 0);
+        // Every 2x2 block of the printed stack lets light through 1 subpixel (secret white) or none.
+        const cv::Mat1b clear = ~(common[c] | share1[c]);
+        int bad = 0;
+        for (int y = 0; y < clear.rows; y += 2)
+            for (int x = 0; x < clear.cols; x += 2)
+                bad += (clear(y, x) != 0) + (clear(y, x + 1) != 0) + (clear(y + 1, x) != 0) + (clear(y + 1, x + 1) != 0) > 1;
+        CHECK(bad == 0);
     }
     CHECK(cv::countNonZero(common[3]) == 0);  // colour sheets leave K empty
 

@@ -2,7 +2,8 @@
 //   bench_palette_bench [--model M] [--rates N] [--train-rows N]
 // Rates the five-colour palettes of ../shared/datasets/palettes/mturk-train.csv in a loop with
 // the given model (default models/default), then trains a model on the first --train-rows
-// rows with the default training options (10 folds, 4 MLPs) and reports the time.
+// rows (default: all) with the default training options (those of models/default: 10 folds,
+// 4 MLPs, 2 threads; Kuler hue palettes not included) and reports the time.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +32,7 @@ double cpu_seconds() {
 int main(int argc, char** argv) {
     std::string model_path = default_model_path().string();
     long rates = 2000000;
-    int train_rows = 2000;
+    int train_rows = 1 << 30;  // all rows
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--model")) model_path = argv[i + 1];
         else if (!std::strcmp(argv[i], "--rates")) rates = std::atol(argv[i + 1]);

@@ -125,14 +125,18 @@ int train(const Args& args) {
         "hidden", po::value(&opt.mlp.hidden)->default_value(opt.mlp.hidden), "hidden units per MLP")(
         "epochs", po::value(&opt.mlp.epochs)->default_value(opt.mlp.epochs), "MLP training epochs")(
         "weight-decay", po::value(&opt.mlp.weight_decay)->default_value(opt.mlp.weight_decay), "MLP L2 weight decay")(
+        "learning-rate", po::value(&opt.mlp.learning_rate)->default_value(opt.mlp.learning_rate),
+        "MLP initial learning rate (Adam, annealed to 0)")(
         "seed", po::value(&seed)->default_value(seed), "random seed (folds, MLP initialisation and batches)")(
         "jobs,j", po::value(&opt.jobs)->default_value(opt.jobs), "threads for the cross-validation folds")(
         "quiet,q", "no progress on stderr")("json", "print the cross-validated figures as one JSON object");
     po::variables_map vm;
     if (!parse_options(args, "tessera palette train --data CSV... --out MODEL [OPTIONS]", desc, {}, vm)) return 0;
     if (opt.folds < 2) throw Error("--folds must be at least 2");
-    if (opt.nets < 0 || opt.mlp.hidden < 1 || opt.mlp.hidden > kMaxHidden || opt.mlp.epochs < 1)
-        throw Error("--nets >= 0, --hidden 1.." + std::to_string(kMaxHidden) + ", --epochs >= 1");
+    if (opt.nets < 0 || opt.mlp.hidden < 1 || opt.mlp.hidden > kMaxHidden || opt.mlp.epochs < 1 ||
+        !(opt.mlp.learning_rate > 0) || !(opt.mlp.weight_decay >= 0))
+        throw Error("--nets >= 0, --hidden 1.." + std::to_string(kMaxHidden) +
+                    ", --epochs >= 1, --learning-rate > 0, --weight-decay >= 0");
     opt.seed = seed;
     std::vector<PaletteRow> rows;
     std::string description;

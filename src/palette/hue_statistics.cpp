@@ -65,9 +65,10 @@ bool visible(const double* hsv) { return hsv[1] >= kVisibleSatVal && hsv[2] >= k
 
 // mean, std (n-1), min, max of v, then of log(v + 1e-6).
 void stats8(const double* v, int n, double* out) {
-    if (n == 0) {
+    if (n == 0) {  // as if every probability were 0: statistics 0, logs log(1e-6), spreads 0
         for (int i = 0; i < 4; ++i) out[i] = 0;
         for (int i = 4; i < 8; ++i) out[i] = std::log(kLogFloor);
+        out[5] = 0;
         return;
     }
     for (int pass = 0; pass < 2; ++pass) {

@@ -46,7 +46,7 @@ double hue_entropy(const int* bins, int n);
 // unordered pairs of visible colours including each colour with itself) and p^adj
 // (consecutive visible colours): mean, std, min, max, then the same of log(p + 1e-6); then
 // the entropy. Palettes with no visible colour (or a single one, for p^adj) get 0 for the
-// statistics and log(1e-6) for the log statistics.
+// statistics, log(1e-6) for the log mean, min and max, and 0 for the log spread.
 void hue_features(const double (*hsv)[3], int n, const HueStatistics& stats, double* out);
 
 }  // namespace tessera::palette

@@ -1,6 +1,6 @@
 // A small multilayer perceptron regressor, the stronger learner beside LASSO: one hidden tanh
 // layer on standardised features, trained on squared error with L2 weight decay by Adam on
-// mini-batches (Kingma & Ba 2015). Several nets from different seeds are averaged by the model.
+// mini-batches (Kingma & Ba 2015), the learning rate annealed to 0 along a half cosine. Several nets from different seeds are averaged by the model.
 // Prediction is a fixed-size matrix-vector product with no allocation.
 #pragma once
 #include <Eigen/Core>
@@ -13,10 +13,10 @@ constexpr int kMaxHidden = 64;
 
 struct MlpOptions {
     int hidden = 32;
-    int epochs = 60;
+    int epochs = 250;
     int batch = 32;
-    double learning_rate = 1e-3;
-    double weight_decay = 1e-3;
+    double learning_rate = 3e-3;  // initial; annealed to 0
+    double weight_decay = 1e-2;
 };
 
 struct Mlp {

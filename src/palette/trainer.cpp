@@ -135,7 +135,8 @@ Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette
     rep.chosen = rep.lasso;
     if (opt.nets > 0) {
         rep.mlp = figures(mlp_pred, y);
-        for (double a : opt.blend_grid) {
+        for (int step = 0; step <= opt.blend_steps; ++step) {
+            const double a = double(step) / std::max(1, opt.blend_steps);
             std::vector<double> p(n);
             for (int i = 0; i < n; ++i) p[i] = a * lasso_pred[best][i] + (1 - a) * mlp_pred[i];
             const CvFigures f = figures(p, y);

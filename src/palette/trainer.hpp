@@ -19,7 +19,7 @@ struct TrainOptions {
     int folds = 10;
     int nets = 4;  // MLPs in the ensemble; 0 trains LASSO only
     MlpOptions mlp;
-    std::vector<double> blend_grid = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+    int blend_steps = 10;  // LASSO weights 0, 1/steps, ..., 1 are tried
     std::uint64_t seed = 1;
     int jobs = 2;
     std::string data_description;

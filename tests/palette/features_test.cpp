@@ -178,3 +178,20 @@ TEST_CASE("Ou-Luo hue term: the trigonometry-free form equals the textbook one",
         CHECK(ou_luo_hue_term(lab, l.C, l.h) == Approx(ou_luo_hue_term(l.L, l.C, l.h)).margin(1e-12));
     }
 }
+
+TEST_CASE("hue features of palettes without visible hues: no spread, floor logs", "[palette][features]") {
+    const HueStatistics hue = estimate_hue_statistics({parse_palette("#FF0000 #00FF00 #0000FF")});
+    FeatureVector f;
+    palette_features(parse_palette("#FFFFFF #808080 #101010"), hue, f.data());  // greys only
+    const auto& names = feature_names();
+    for (int i = 0; i < kFeatureCount; ++i) {
+        if (names[i].rfind("hsvHue", 0) != 0) continue;
+        INFO(names[i]);
+        if (names[i].find("StdDev") != std::string::npos) CHECK(f[i] == 0);
+        else if (names[i].find("Log") != std::string::npos) CHECK(f[i] == Approx(std::log(1e-6)));
+        else CHECK(f[i] == 0);
+    }
+    palette_features(parse_palette("#FF0000 #808080"), hue, f.data());  // one visible: no adjacent pair
+    for (int i = 0; i < kFeatureCount; ++i)
+        if (names[i] == "hsvHueAdjProbLogStdDev" || names[i] == "hsvHueJointProbStdDev") CHECK(f[i] == 0);
+}

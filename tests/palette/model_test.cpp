@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 #include "palette/model.hpp"
 #include "palette/palette_csv.hpp"
@@ -9,6 +12,16 @@
 
 using namespace tessera;
 using namespace tessera::palette;
+
+// Counts heap allocations in this test program, to check that rating never allocates.
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+    ++g_allocations;
+    if (void* p = std::malloc(n ? n : 1)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -49,6 +62,12 @@ TEST_CASE("training: cross-validated figures, deterministic model, save/load rou
     const Model again = train_model(rows, {}, tiny_options(), [](const std::string&) {});
     save_model(again, dir.path / "b");
     CHECK(test::read_file(dir.path / "a") == test::read_file(dir.path / "b"));  // same data + seed
+
+    const long before = g_allocations;
+    double sum = 0;
+    for (const auto& row : rows) sum += m.rate(row.palette);
+    CHECK(g_allocations == before);  // the hot path allocates nothing
+    CHECK(std::isfinite(sum));
 
     const Model loaded = load_model(dir.path / "a");
     for (const auto& row : rows) {

@@ -15,7 +15,8 @@ using namespace tessera::evcs;
 static std::string shared = TESSERA_SOURCE_DIR "/../shared";
 
 static cv::Mat load(const std::string& name, SheetMode mode, cv::Size size) {
-    cv::Mat m = cv::imread(shared + "/images/" + name, mode == SheetMode::color ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);
+    cv::Mat m =
+        cv::imread(shared + "/images/" + name, mode == SheetMode::color ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);
     if (m.empty()) {
         std::fprintf(stderr, "cannot read %s\n", name.c_str());
         std::exit(1);
@@ -56,8 +57,8 @@ static void run(const char* title, SheetMode mode, cv::Size size, const char* co
     const char* names[] = {"Sc", "S1", "S2"};
     for (std::size_t k = 0; k < rep.unoptimised.size(); ++k)
         std::printf("  %s MSSIM %.3f -> %.3f (%+.3f)  PSNR %.2f -> %.2f dB\n", names[k], rep.unoptimised[k].mssim,
-                    rep.optimised[k].mssim, rep.optimised[k].mssim - rep.unoptimised[k].mssim, rep.unoptimised[k].psnr_db,
-                    rep.optimised[k].psnr_db);
+                    rep.optimised[k].mssim, rep.optimised[k].mssim - rep.unoptimised[k].mssim,
+                    rep.unoptimised[k].psnr_db, rep.optimised[k].psnr_db);
     std::printf("  leakage %.4f -> %.4f bits/block; stack/secret correlation %.3f %.3f\n", rep.leakage_unoptimised,
                 rep.leakage_optimised, rep.stack_secret_correlation[0], rep.stack_secret_correlation[1]);
 }
@@ -65,12 +66,14 @@ static void run(const char* title, SheetMode mode, cv::Size size, const char* co
 int main(int argc, char** argv) {
     if (argc > 1) shared = argv[1];
     const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
-    run("grey", SheetMode::gray, {512, 512}, "camera.png", "moon.png", "astronaut.png", "text.png", "horse.png", threads);
+    run("grey", SheetMode::gray, {512, 512}, "camera.png", "moon.png", "astronaut.png", "text.png", "horse.png",
+        threads);
     run("colour", SheetMode::color, {600, 375}, "coffee.png", "chelsea.png", "astronaut.png", "horse.png", "text.png",
         threads);
-    run("grey", SheetMode::gray, {512, 512}, "camera.png", "moon.png", "astronaut.png", "text.png", "horse.png", threads,
-        Halftone::zhou_fang);
+    run("grey", SheetMode::gray, {512, 512}, "camera.png", "moon.png", "astronaut.png", "text.png", "horse.png",
+        threads, Halftone::zhou_fang);
     run("colour", SheetMode::color, {600, 375}, "coffee.png", "chelsea.png", "astronaut.png", "horse.png", "text.png",
         threads, Halftone::zhou_fang);
-    run("binary", SheetMode::binary, {200, 200}, "text.png", "page.png", "horse.png", "camera.png", "astronaut.png", threads);
+    run("binary", SheetMode::binary, {200, 200}, "text.png", "page.png", "horse.png", "camera.png", "astronaut.png",
+        threads);
 }

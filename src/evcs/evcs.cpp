@@ -40,8 +40,8 @@ bool obeys_lut(const BinaryInputs& in, const BlockShares& out) {
     for (std::size_t i = 0; i < in.covers.size(); ++i)
         for (int y = 0; y < in.common.rows; ++y)
             for (int x = 0; x < in.common.cols; ++x)
-                if (!obeys_lut(out.shares[i](y, x), out.common(y, x), in.covers[i](y, x) != 0,
-                               in.common(y, x) != 0, in.secrets[i](y, x) != 0))
+                if (!obeys_lut(out.shares[i](y, x), out.common(y, x), in.covers[i](y, x) != 0, in.common(y, x) != 0,
+                               in.secrets[i](y, x) != 0))
                     return false;
     return true;
 }

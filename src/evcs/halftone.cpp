@@ -62,7 +62,8 @@ cv::Mat1b halftone_ostromoukhov(const cv::Mat1f& grey) {
         const float sum = static_cast<float>(d.right + d.down_behind + d.down);
         table[level] = {d.right / sum, d.down_behind / sum, d.down / sum};
     }
-    return diffuse(grey, [&](int level) { return table[level]; }, [](int) { return 0.5f; });
+    return diffuse(
+        grey, [&](int level) { return table[level]; }, [](int) { return 0.5f; });
 }
 
 ZhouFangLevel zhou_fang_level(int level) {
@@ -95,8 +96,9 @@ cv::Mat1b halftone_zhou_fang(const cv::Mat1f& grey, Rng& rng) {
         strength[level] = static_cast<float>(z.strength);
     }
     // The threshold rises by up to half the range, scaled by the level's strength.
-    return diffuse(grey, [&](int level) { return table[level]; },
-                   [&](int level) { return 0.5f + 0.5f * static_cast<float>(rng.uniform()) * strength[level]; });
+    return diffuse(
+        grey, [&](int level) { return table[level]; },
+        [&](int level) { return 0.5f + 0.5f * static_cast<float>(rng.uniform()) * strength[level]; });
 }
 
 }  // namespace tessera::evcs

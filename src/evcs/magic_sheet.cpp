@@ -25,9 +25,12 @@ SheetMode parse_sheet_mode(const std::string& text) {
 
 const char* to_string(SheetMode mode) {
     switch (mode) {
-        case SheetMode::binary: return "binary";
-        case SheetMode::gray: return "gray";
-        case SheetMode::color: return "color";
+        case SheetMode::binary:
+            return "binary";
+        case SheetMode::gray:
+            return "gray";
+        case SheetMode::color:
+            return "color";
     }
     return "?";
 }
@@ -154,7 +157,8 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
             (k == 0 ? b.common : b.covers.emplace_back()) = p.bits;
             tones.push_back(p.tone);
         }
-        for (std::size_t i = 0; i < n; ++i) b.secrets.push_back(make_plane(secret_planes[i][ch], in, plane_rng(n + 1 + i)).bits);
+        for (std::size_t i = 0; i < n; ++i)
+            b.secrets.push_back(make_plane(secret_planes[i][ch], in, plane_rng(n + 1 + i)).bits);
         Rng channel_rng = rng.derive(ch);
         encoded.push_back(encode_evcs(b, channel_rng));
         bits.push_back(std::move(b));
@@ -185,7 +189,8 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
 
     for (std::size_t i = 0; i < n; ++i) {
         SheetPlanes stack;
-        for (std::size_t ch = 0; ch < channels; ++ch) stack.push_back(stack_sheets(set.sheets[0][ch], set.sheets[i + 1][ch]));
+        for (std::size_t ch = 0; ch < channels; ++ch)
+            stack.push_back(stack_sheets(set.sheets[0][ch], set.sheets[i + 1][ch]));
         std::vector<cv::Mat1f> secret_tones;
         for (const cv::Mat1f& p : secret_planes[i]) secret_tones.push_back(p);
         set.report.stack_secret_correlation.push_back(

@@ -11,8 +11,8 @@
 // - The leakage term answers thesis Fig. 5.7: each strip (below) keeps the pattern counts of
 //   its own blocks, and a move pays for the exact change of blocks * I it causes. Without it
 //   the bound is lost as soon as the energy favours some arrangements (coherence, annealing).
-// - Speed. SSE is kept exact and incremental as in direct binary search: with e = S - X' and
-//   c = (g*g) * e maintained, changing block subpixels by d changes SSE by
+// - Speed. SSE is kept exact and incremental as in direct binary search: with e = S - X
+//   (X the cover) and c = (g*g) * e maintained, changing block subpixels by d changes SSE by
 //   sum 2 d_i c(m_i) + sum d_i d_j (g*g)(m_i - m_j) (the second sum tabulated per pattern
 //   pair), and an accepted move updates c in the 9x9 window of each changed subpixel only.
 //   After the first sweep only blocks near a change of the previous sweep are visited.
@@ -52,12 +52,12 @@ std::array<float, 2 * kAutoRadius + 1> autocorrelation_taps() {
 }
 
 struct Sheet {
-    cv::Mat1b* patterns;        // one Pattern per block (the BlockShares image)
+    cv::Mat1b* patterns;  // one Pattern per block (the BlockShares image)
     const cv::Mat1b* cover_bits;
-    cv::Mat1f tone_in;          // cover tone at input resolution (coherence term)
-    cv::Mat1f target;           // cover at sheet resolution (squared error)
-    cv::Mat1f subpixels;        // the sheet, 0 / 1
-    cv::Mat1f corr;             // (g*g) * (subpixels - target)
+    cv::Mat1f tone_in;    // cover tone at input resolution (coherence term)
+    cv::Mat1f target;     // cover at sheet resolution (squared error)
+    cv::Mat1f subpixels;  // the sheet, 0 / 1
+    cv::Mat1f corr;       // (g*g) * (subpixels - target)
     std::vector<const cv::Mat1b*> secrets;
 };
 
@@ -139,7 +139,6 @@ private:
         return counts;
     }
 
-    // Energy change of giving sheet k pattern p at block (bx, by).
     // What removing the block's current pattern from the strip's counts does to the leakage.
     float leak_removed(const Sheet& s, const PatternCounts* counts, int bx, int by) const {
         if (opt_.leakage_weight <= 0) return 0;
@@ -166,7 +165,8 @@ private:
                 leak += information_added(counts[j], c, (*s.secrets[j])(by, bx) != 0, p, xlog2x_);
             e += static_cast<float>(opt_.leakage_weight * leak) + removed;
         }
-        if (opt_.coherence_weight > 0) e += static_cast<float>(opt_.coherence_weight) * (coherence(s, bx, by, p) - coherence(s, bx, by, p0));
+        if (opt_.coherence_weight > 0)
+            e += static_cast<float>(opt_.coherence_weight) * (coherence(s, bx, by, p) - coherence(s, bx, by, p0));
         return e;
     }
 
@@ -264,7 +264,8 @@ private:
             const auto& options = lut.partners(c, in_.covers[i](by, bx) != 0, in_.secrets[i](by, bx) != 0);
             float e[6];
             for (std::size_t o = 0; o < options.size(); ++o) e[o] = energies[i][options[o]];
-            apply(sheets_[i + 1], counts(i + 1), bx, by, options[draw(e, static_cast<int>(options.size()), temperature, st.rng)]);
+            apply(sheets_[i + 1], counts(i + 1), bx, by,
+                  options[draw(e, static_cast<int>(options.size()), temperature, st.rng)]);
         }
     }
 

@@ -11,12 +11,12 @@
 namespace tessera::evcs {
 
 struct OptimiseOptions {
-    int sweeps = 2;                 // sweeps over every block; the last is greedy
-    double start_temperature = 0.0;   // in the energy units of optimise.cpp; 0 = greedy throughout
-    double cooling = 0.35;          // temperature factor per sweep
-    double coherence_weight = 0.0;  // lambda: eq. C.2 coherence (0: it lowered MSSIM, 0.38 -> 0.34 at 0.005)
-    double coherence_beta = 5.0;    // beta of eq. C.2
-    double leakage_weight = 0.1;    // mu: penalty on the leakage of leakage.hpp
+    int sweeps = 2;                  // sweeps over every block; the last is greedy
+    double start_temperature = 0.0;  // in the energy units of optimise.cpp; 0 = greedy throughout
+    double cooling = 0.35;           // temperature factor per sweep
+    double coherence_weight = 0.0;   // lambda: eq. C.2 coherence (0: it lowered MSSIM, 0.38 -> 0.34 at 0.005)
+    double coherence_beta = 5.0;     // beta of eq. C.2
+    double leakage_weight = 0.1;     // mu: penalty on the leakage of leakage.hpp
     int threads = 2;
 };
 

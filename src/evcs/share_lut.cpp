@@ -6,7 +6,8 @@ namespace tessera::evcs {
 ShareLut::ShareLut() {
     for (int p = 0; p < 16; ++p)
         for (bool white : {false, true})
-            if (white_count(static_cast<Pattern>(p)) == share_whites(white)) blocks_[white].push_back(static_cast<Pattern>(p));
+            if (white_count(static_cast<Pattern>(p)) == share_whites(white))
+                blocks_[white].push_back(static_cast<Pattern>(p));
     for (bool common_white : {false, true})
         for (Pattern c : blocks_[common_white])
             for (bool share_white : {false, true})

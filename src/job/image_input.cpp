@@ -17,11 +17,13 @@ cv::Mat read_input_image(const std::filesystem::path& file, bool color, const So
         png_image_free(&image);
         throw Error("cannot read image " + file.string() + ": " + why, pos);
     };
-    if (!png_image_begin_read_from_file(&image, file.string().c_str())) return fail(std::string("not a readable PNG (") + image.message + ")");
+    if (!png_image_begin_read_from_file(&image, file.string().c_str()))
+        return fail(std::string("not a readable PNG (") + image.message + ")");
     if (static_cast<double>(image.width) * image.height > kMaxPixels) return fail("more than 100 megapixels");
     image.format = PNG_FORMAT_RGBA;
     std::vector<png_byte> rgba(PNG_IMAGE_SIZE(image));
-    if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) return fail(std::string("not a readable PNG (") + image.message + ")");
+    if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr))
+        return fail(std::string("not a readable PNG (") + image.message + ")");
     const int w = static_cast<int>(image.width), h = static_cast<int>(image.height);
     cv::Mat out(h, w, color ? CV_32FC3 : CV_32FC1);
     for (int y = 0; y < h; ++y)

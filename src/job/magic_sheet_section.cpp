@@ -176,7 +176,8 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
     for (std::size_t k = 0; k < set.sheets.size(); ++k) {
         const std::string stem = job.name + "-" + sheet_name(k);
         tasks.emplace_back(context.output(stem, ".pdf"), [&, k] {
-            return print::share_pdf(set.sheets[k], job.layout, job.profile, job.name + ": " + sheet_name(k), job.copies);
+            return print::share_pdf(set.sheets[k], job.layout, job.profile, job.name + ": " + sheet_name(k),
+                                    job.copies);
         });
         tasks.emplace_back(context.output(stem, ".png"), [&, k] { return png_bytes(set.sheets[k]); });
     }
@@ -185,8 +186,9 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
                            [&, i] { return png_bytes(set.stacks[i]); });
     tasks.emplace_back(context.output(job.name, ".report.json"), [&] { return report_json(job, set); });
     std::vector<std::pair<fs::path, std::string>> files(tasks.size());
-    evcs::parallel_for(static_cast<int>(tasks.size()), options.threads,
-                       [&](int t) { files[t] = {tasks[t].first, tasks[t].second()}; });
+    evcs::parallel_for(static_cast<int>(tasks.size()), options.threads, [&](int t) {
+        files[t] = {tasks[t].first, tasks[t].second()};
+    });
     for (const auto& [path, bytes] : files) write_file_atomic(path, bytes);
 }
 

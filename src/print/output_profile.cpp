@@ -1,8 +1,9 @@
 #include "print/output_profile.hpp"
 
+#include <toml++/toml.h>
+
 #include <cmath>
 #include <set>
-#include <toml++/toml.h>
 
 namespace tessera::print {
 
@@ -78,7 +79,8 @@ OutputProfile read_output_profile(const fs::path& file) {
 }
 
 fs::path find_output_profile(const std::string& name, const fs::path& search_dir, const SourcePos& pos) {
-    const bool plain = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_.") == std::string::npos &&
+    const bool plain = !name.empty() &&
+                       name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_.") == std::string::npos &&
                        name.find("..") == std::string::npos;
     if (!plain) throw Error("profile must be a name from output_profiles/ (letters, digits, '-')", pos);
     for (const fs::path& dir : {search_dir / "output_profiles", fs::path(TESSERA_SOURCE_DIR) / "output_profiles"}) {

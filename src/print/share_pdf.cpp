@@ -1,7 +1,8 @@
 #include "print/share_pdf.hpp"
 
-#include <algorithm>
 #include <hpdf.h>
+
+#include <algorithm>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
@@ -98,8 +99,8 @@ std::string share_pdf(const std::vector<cv::Mat1b>& planes, const ShareLayout& l
     if (!pdf) throw std::runtime_error("libharu: cannot create a document");
     HPDF_SetCompressionMode(pdf.get(), HPDF_COMP_ALL);
     std::vector<HPDF_BYTE> bits = pack_cmyk(planes, k);
-    HPDF_Image image = HPDF_LoadRawImageFromMem(pdf.get(), bits.data(), l.image_width_px, l.image_height_px,
-                                                HPDF_CS_DEVICE_CMYK, 1);
+    HPDF_Image image =
+        HPDF_LoadRawImageFromMem(pdf.get(), bits.data(), l.image_width_px, l.image_height_px, HPDF_CS_DEVICE_CMYK, 1);
     // libharu has no setter; without this viewers and RIPs may smooth the dots away.
     if (image) HPDF_Dict_AddBoolean(image, "Interpolate", HPDF_FALSE);
     HPDF_Font font = HPDF_GetFont(pdf.get(), "Helvetica", nullptr);
@@ -132,7 +133,8 @@ std::string share_pdf(const std::vector<cv::Mat1b>& planes, const ShareLayout& l
         HPDF_Page_SetCMYKStroke(page, 1, 1, 1, 1);
         const HPDF_REAL off = gap + target + 2;
         const HPDF_REAL cx = left + width / 2, cy = bottom + height / 2;
-        for (auto [x, y] : {std::pair<HPDF_REAL, HPDF_REAL>{cx, bottom + height + off}, {left - off, cy}, {left + width + off, cy}}) {
+        for (auto [x, y] :
+             {std::pair<HPDF_REAL, HPDF_REAL>{cx, bottom + height + off}, {left - off, cy}, {left + width + off, cy}}) {
             HPDF_Page_Circle(page, x, y, target);
             HPDF_Page_MoveTo(page, x - target - 2, y);
             HPDF_Page_LineTo(page, x + target + 2, y);
@@ -154,7 +156,9 @@ std::string share_pdf(const std::vector<cv::Mat1b>& planes, const ShareLayout& l
     HPDF_UINT32 size = static_cast<HPDF_UINT32>(out.size());
     HPDF_ResetStream(pdf.get());
     HPDF_ReadFromStream(pdf.get(), reinterpret_cast<HPDF_BYTE*>(out.data()), &size);
-    if (err.code) throw std::runtime_error("libharu error " + std::to_string(err.code) + " (detail " + std::to_string(err.detail) + ")");
+    if (err.code)
+        throw std::runtime_error("libharu error " + std::to_string(err.code) + " (detail " +
+                                 std::to_string(err.detail) + ")");
     out.resize(size);
     return out;
 }

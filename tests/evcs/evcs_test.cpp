@@ -1,7 +1,7 @@
+#include "evcs/evcs.hpp"
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "evcs/evcs.hpp"
 
 using namespace tessera::evcs;
 

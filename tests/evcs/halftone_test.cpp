@@ -1,8 +1,9 @@
+#include "evcs/halftone.hpp"
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "evcs/halftone.hpp"
 #include "evcs/ostromoukhov_table.hpp"
 #include "support.hpp"
 

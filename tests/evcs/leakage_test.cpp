@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
-
 #include "evcs/leakage.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace tessera::evcs;
 

@@ -1,7 +1,8 @@
+#include "evcs/magic_sheet.hpp"
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "evcs/magic_sheet.hpp"
 #include "evcs/quality.hpp"
 #include "test_images.hpp"
 
@@ -55,7 +56,8 @@ TEST_CASE("every stacked secret is recognisable, in every mode, with and without
                 CHECK(set.report.stack_secret_correlation[i] == Approx(own).margin(0.05));
             }
             if (optimise) {
-                for (std::size_t k = 0; k < 3; ++k) CHECK(set.report.optimised[k].mssim > set.report.unoptimised[k].mssim);
+                for (std::size_t k = 0; k < 3; ++k)
+                    CHECK(set.report.optimised[k].mssim > set.report.unoptimised[k].mssim);
                 CHECK(set.report.leakage_optimised < 0.02);
             }
         }

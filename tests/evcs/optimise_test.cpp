@@ -1,8 +1,9 @@
+#include "evcs/optimise.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "evcs/halftone.hpp"
 #include "evcs/leakage.hpp"
-#include "evcs/optimise.hpp"
 #include "evcs/quality.hpp"
 #include "test_images.hpp"
 

@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
-
 #include "evcs/share_lut.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace tessera::evcs;
 
@@ -27,8 +27,10 @@ TEST_CASE("stacked secret-white blocks are lighter than every stacked secret-bla
                 for (bool secret : {false, true})
                     for (Pattern s : lut.partners(c, sw, secret)) {
                         const int w = white_count(stack(s, c));
-                        if (secret) darkest_white = std::min(darkest_white, w);
-                        else lightest_black = std::max(lightest_black, w);
+                        if (secret)
+                            darkest_white = std::min(darkest_white, w);
+                        else
+                            lightest_black = std::max(lightest_black, w);
                     }
     CHECK(darkest_white > lightest_black);
 }

@@ -1,9 +1,10 @@
+#include "evcs/ssim.hpp"
+
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "evcs/ssim.hpp"
 #include "support.hpp"
 
 using namespace tessera::evcs;

@@ -122,6 +122,12 @@ std::vector<SheetFigures> figures(const std::vector<SheetPlanes>& sheets, const 
     return out;
 }
 
+BlockShares deep_copy(const BlockShares& b) {
+    BlockShares c{b.common.clone(), {}};
+    for (const cv::Mat1b& s : b.shares) c.shares.push_back(s.clone());
+    return c;
+}
+
 double leakage(const std::vector<BinaryInputs>& bits, const std::vector<BlockShares>& channels) {
     double worst = 0;
     for (std::size_t c = 0; c < bits.size(); ++c) worst = std::max(worst, leakage_bits(bits[c], channels[c]));
@@ -179,8 +185,21 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
 
     if (optimise) {
         const Clock::time_point t1 = Clock::now();
-        for (std::size_t ch = 0; ch < channels; ++ch)
-            optimise_shares(bits[ch], channel_tones[ch], encoded[ch], options, rng.derive(100 + ch));
+        for (std::size_t ch = 0; ch < channels; ++ch) {
+            const BlockShares start = deep_copy(encoded[ch]);
+            OptimiseOptions o = options;
+            for (int attempt = 0;; ++attempt) {
+                optimise_shares(bits[ch], channel_tones[ch], encoded[ch], o, rng.derive(100 + ch));
+                if (leakage_bits(bits[ch], encoded[ch]) <= options.max_leakage) break;
+                encoded[ch] = deep_copy(start);
+                if (attempt == 2) {
+                    set.report.leakage_fallback = true;
+                    break;
+                }
+                ++set.report.leakage_retries;
+                o.leakage_weight = std::max(o.leakage_weight, 0.1) * 10;
+            }
+        }
         set.report.optimise_seconds = seconds_since(t1);
         set.sheets = expand(encoded);
         set.report.optimised = figures(set.sheets, cover_luma, options.threads);

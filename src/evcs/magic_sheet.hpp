@@ -37,6 +37,10 @@ struct MagicSheetReport {
     std::vector<SheetFigures> optimised;    // empty when not optimised
     double leakage_unoptimised = 0;         // bits per block, leakage.hpp
     double leakage_optimised = 0;
+    // The guard on options.max_leakage: a channel that leaks more is optimised again with a
+    // leakage weight of 1, then 10, and left unoptimised if it still does.
+    int leakage_retries = 0;
+    bool leakage_fallback = false;
     std::vector<double> stack_secret_correlation;  // per stack: blurred stack vs its secret
     double encode_seconds = 0, optimise_seconds = 0;
 };

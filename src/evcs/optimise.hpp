@@ -17,6 +17,7 @@ struct OptimiseOptions {
     double coherence_weight = 0.0;   // lambda: eq. C.2 coherence (0: it lowered MSSIM, 0.38 -> 0.34 at 0.005)
     double coherence_beta = 5.0;     // beta of eq. C.2
     double leakage_weight = 0.1;     // mu: penalty on the leakage of leakage.hpp
+    double max_leakage = 0.01;       // bits per block a set may leak (enforced by make_magic_sheets)
     int threads = 2;
 };
 

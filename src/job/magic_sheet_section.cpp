@@ -85,7 +85,10 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
           << "\"], \"secret_correlation\": " << number(r.stack_secret_correlation[i]) << "}"
           << (i + 1 < set.stacks.size() ? "," : "") << "\n";
     o << "  ],\n  \"leakage_bits_per_block\": {\"without_optimization\": " << number(r.leakage_unoptimised);
-    if (!r.optimised.empty()) o << ", \"with_optimization\": " << number(r.leakage_optimised);
+    if (!r.optimised.empty())
+        o << ", \"with_optimization\": " << number(r.leakage_optimised)
+          << ", \"bound\": " << number(evcs::OptimiseOptions{}.max_leakage) << ", \"guard_retries\": " << r.leakage_retries
+          << ", \"guard_fell_back\": " << (r.leakage_fallback ? "true" : "false");
     o << "}\n}\n";
     return o.str();
 }

@@ -76,3 +76,16 @@ TEST_CASE("images of different sizes are refused, not resized") {
     in.secrets[1] = test::small_image("horse.png", SheetMode::gray, {32, 25});
     CHECK_THROWS_AS(make_magic_sheets(in, false, OptimiseOptions{}, tessera::Rng(1)), std::invalid_argument);
 }
+
+TEST_CASE("the leakage guard holds a set to its bound even when the energy invites leaking") {
+    const MagicSheetInputs in = test::small_set(SheetMode::binary, {64, 64});
+    OptimiseOptions opt;
+    opt.leakage_weight = 0;  // nothing against leaking
+    opt.coherence_weight = 0.5;
+    const MagicSheetSet set = make_magic_sheets(in, true, opt, tessera::Rng(4));
+    INFO("retries " << set.report.leakage_retries << ", fell back " << set.report.leakage_fallback);
+    CHECK(set.report.leakage_retries > 0);  // the first attempt leaked
+    CHECK(!set.report.leakage_fallback);
+    CHECK(set.report.leakage_optimised <= opt.max_leakage);
+    for (std::size_t k = 0; k < 3; ++k) CHECK(set.report.optimised[k].mssim > set.report.unoptimised[k].mssim);
+}

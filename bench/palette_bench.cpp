@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
     c0 = cpu_seconds();
     for (long i = 0; i < rates; ++i) sink += model.rate(rows[i % rows.size()].palette);
     const double tr = std::chrono::duration<double>(Clock::now() - t0).count(), cr = cpu_seconds() - c0;
-    std::printf("model %s (%zu MLPs, LASSO weight %.2f)\n", model_path.c_str(), model.nets.size(), model.blend);
+    std::printf("model %s (%d MLPs, %d hidden units merged, LASSO weight %.2f)\n", model_path.c_str(), model.ensemble,
+                static_cast<int>(model.mlp.b1.size()), model.blend);
     std::printf("features: %.0f five-colour palettes per CPU-second (%.2f us each; wall clock %.0f/s)\n", rates / cf,
                 1e6 * cf / rates, rates / tf);
     std::printf("rating:   %.0f five-colour palettes per CPU-second (%.2f us each, features included, one thread; "

@@ -133,9 +133,9 @@ int train(const Args& args) {
     po::variables_map vm;
     if (!parse_options(args, "tessera palette train --data CSV... --out MODEL [OPTIONS]", desc, {}, vm)) return 0;
     if (opt.folds < 2) throw Error("--folds must be at least 2");
-    if (opt.nets < 0 || opt.mlp.hidden < 1 || opt.mlp.hidden > kMaxHidden || opt.mlp.epochs < 1 ||
+    if (opt.nets < 0 || opt.mlp.hidden < 1 || opt.nets * opt.mlp.hidden > kMaxHidden || opt.mlp.epochs < 1 ||
         !(opt.mlp.learning_rate > 0) || !(opt.mlp.weight_decay >= 0))
-        throw Error("--nets >= 0, --hidden 1.." + std::to_string(kMaxHidden) +
+        throw Error("--nets >= 0, --hidden 1.." + std::to_string(kMaxHidden) + " (nets x hidden <= " + std::to_string(kMaxHidden) + ")" +
                     ", --epochs >= 1, --learning-rate > 0, --weight-decay >= 0");
     opt.seed = seed;
     std::vector<PaletteRow> rows;

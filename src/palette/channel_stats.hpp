@@ -13,7 +13,4 @@ constexpr int kChannelStatCount = 6;  // per channel
 // out[s*3 + d] for statistic s (mean, std, median, max, min, range) of channel d.
 void channel_stats(const Point3* points, int n, double* out);
 
-// The median of n values (n >= 1); reorders a copy, never allocates.
-double median_of(const double* v, int n);
-
 }  // namespace tessera::palette

@@ -17,6 +17,27 @@ double Mlp::predict(const float* z) const {
     return b2 + a.dot(w2);
 }
 
+Mlp merge_ensemble(const std::vector<Mlp>& nets) {
+    int hidden = 0;
+    for (const auto& n : nets) hidden += static_cast<int>(n.b1.size());
+    Mlp m;
+    m.w1.resize(hidden, nets.front().w1.cols());
+    m.b1.resize(hidden);
+    m.w2.resize(hidden);
+    m.b2 = 0;
+    const float k = static_cast<float>(nets.size());
+    int row = 0;
+    for (const auto& n : nets) {
+        const auto h = n.b1.size();
+        m.w1.middleRows(row, h) = n.w1;
+        m.b1.segment(row, h) = n.b1;
+        m.w2.segment(row, h) = n.w2 / k;
+        m.b2 += n.b2 / k;
+        row += static_cast<int>(h);
+    }
+    return m;
+}
+
 Mlp train_mlp(const Eigen::MatrixXd& zd, const Eigen::VectorXd& yd, const MlpOptions& opt, Rng& rng) {
     const int n = static_cast<int>(zd.rows()), p = static_cast<int>(zd.cols()), h = opt.hidden;
     const Eigen::MatrixXf z = zd.cast<float>().transpose();  // p x n: samples as columns

@@ -4,12 +4,13 @@
 // Prediction is a fixed-size matrix-vector product with no allocation.
 #pragma once
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/rng.hpp"
 
 namespace tessera::palette {
 
-constexpr int kMaxHidden = 64;
+constexpr int kMaxHidden = 256;  // of one net, or of a merged ensemble (merge_ensemble)
 
 struct MlpOptions {
     int hidden = 32;
@@ -28,6 +29,10 @@ struct Mlp {
     // z: one row of standardised features (inputs long).
     double predict(const float* z) const;
 };
+
+// The mean of K nets is one net with all their hidden units, output weights divided by K:
+// exact, and one matrix-vector product instead of K. All nets must have the same inputs.
+Mlp merge_ensemble(const std::vector<Mlp>& nets);
 
 // Fits y (any scale; standardised internally and mapped back) on standardised features z.
 Mlp train_mlp(const Eigen::MatrixXd& z, const Eigen::VectorXd& y, const MlpOptions& opt, Rng& rng);

@@ -16,12 +16,10 @@ double Model::rate(const Palette& p) const {
     scaler.apply(f.data());
     double r = 0;
     if (blend > 0) r += blend * lasso.predict(f.data());
-    if (blend < 1 && !nets.empty()) {
+    if (blend < 1) {
         float z[kFeatureCount];
         for (int j = 0; j < kFeatureCount; ++j) z[j] = static_cast<float>(f[j]);
-        double s = 0;
-        for (const auto& net : nets) s += net.predict(z);
-        r += (1 - blend) * s / static_cast<double>(nets.size());
+        r += (1 - blend) * mlp.predict(z);
     }
     if (!std::isfinite(r)) r = train_mean;
     return std::clamp(r, 1.0, 5.0);
@@ -120,15 +118,15 @@ void save_model(const Model& m, const std::filesystem::path& file) {
     const double lb[2] = {m.lambda, m.lasso.b};
     put_line(out, "lasso_lambda_bias", lb, lb + 2);
     put_line(out, "lasso_w", m.lasso.w.data(), m.lasso.w.data() + m.lasso.w.size());
-    const int hidden = m.nets.empty() ? 0 : static_cast<int>(m.nets[0].b1.size());
-    out += "mlp " + std::to_string(m.nets.size()) + " " + std::to_string(hidden) + "\n";
-    for (const auto& net : m.nets) {
-        const float b2[1] = {net.b2};
+    const int hidden = static_cast<int>(m.mlp.b1.size());
+    out += "mlp " + std::to_string(m.ensemble) + " " + std::to_string(hidden) + "\n";
+    if (hidden > 0) {
+        const float b2[1] = {m.mlp.b2};
         put_line(out, "mlp_b2", b2, b2 + 1);
-        put_line(out, "mlp_w2", net.w2.data(), net.w2.data() + net.w2.size());
-        put_line(out, "mlp_b1", net.b1.data(), net.b1.data() + net.b1.size());
+        put_line(out, "mlp_w2", m.mlp.w2.data(), m.mlp.w2.data() + hidden);
+        put_line(out, "mlp_b1", m.mlp.b1.data(), m.mlp.b1.data() + hidden);
         for (int i = 0; i < hidden; ++i) {
-            const Eigen::VectorXf row = net.w1.row(i).transpose();
+            const Eigen::VectorXf row = m.mlp.w1.row(i).transpose();
             put_line(out, "mlp_w1", row.data(), row.data() + row.size());
         }
     }
@@ -163,28 +161,28 @@ Model load_model(const std::filesystem::path& file) {
     m.scaler.scale = r.numbers("scaler_scale", kFeatureCount);
     for (double s : m.scaler.scale)
         if (!(s > 0)) r.fail("non-positive feature scale");
+    m.scaler.set_inverse();
     const auto lb = r.numbers("lasso_lambda_bias", 2);
     m.lambda = lb[0];
     m.lasso.b = lb[1];
     const auto w = r.numbers("lasso_w", kFeatureCount);
     m.lasso.w = Eigen::Map<const Eigen::VectorXd>(w.data(), kFeatureCount);
     const auto mlp = r.numbers("mlp", 2);
-    const int count = static_cast<int>(mlp[0]), hidden = static_cast<int>(mlp[1]);
-    if (count < 0 || hidden < 0 || hidden > kMaxHidden || (count > 0 && hidden == 0))
+    m.ensemble = static_cast<int>(mlp[0]);
+    const int hidden = static_cast<int>(mlp[1]);
+    if (m.ensemble < 0 || hidden < 0 || hidden > kMaxHidden || (m.ensemble > 0) != (hidden > 0))
         r.fail("bad MLP size (at most " + std::to_string(kMaxHidden) + " hidden units)");
-    if (count == 0 && m.blend < 1) r.fail("blend weight below 1 needs MLPs");
-    for (int k = 0; k < count; ++k) {
-        Mlp net;
-        net.b2 = static_cast<float>(r.number("mlp_b2"));
-        net.w2 = Eigen::Map<const Eigen::VectorXd>(r.numbers("mlp_w2", hidden).data(), hidden).cast<float>();
-        net.b1 = Eigen::Map<const Eigen::VectorXd>(r.numbers("mlp_b1", hidden).data(), hidden).cast<float>();
-        net.w1.resize(hidden, kFeatureCount);
+    if (hidden == 0 && m.blend < 1) r.fail("blend weight below 1 needs an MLP");
+    if (hidden > 0) {
+        m.mlp.b2 = static_cast<float>(r.number("mlp_b2"));
+        m.mlp.w2 = Eigen::Map<const Eigen::VectorXd>(r.numbers("mlp_w2", hidden).data(), hidden).cast<float>();
+        m.mlp.b1 = Eigen::Map<const Eigen::VectorXd>(r.numbers("mlp_b1", hidden).data(), hidden).cast<float>();
+        m.mlp.w1.resize(hidden, kFeatureCount);
         for (int i = 0; i < hidden; ++i)
-            net.w1.row(i) =
+            m.mlp.w1.row(i) =
                 Eigen::Map<const Eigen::VectorXd>(r.numbers("mlp_w1", kFeatureCount).data(), kFeatureCount)
                     .cast<float>()
                     .transpose();
-        m.nets.push_back(std::move(net));
     }
     const auto prob = r.numbers("hue_prob", kHueBins);
     m.hue.prob.assign(prob.begin(), prob.end());

@@ -1,6 +1,7 @@
 // The palette rating model: features (features.hpp) standardised, then a blend of a LASSO
 // linear model and an ensemble of small MLPs, r = a * lasso + (1 - a) * mean(mlp), with the
-// blend weight a chosen by cross-validation (a = 1 is the thesis's model). The hue statistics
+// blend weight a chosen by cross-validation (a = 1 is the thesis's model). The ensemble is
+// kept merged into one wide net (merge_ensemble), which computes the same mean faster. The hue statistics
 // of its training palettes travel with it. Ratings are clamped to the 1..5 scale.
 #pragma once
 #include <filesystem>
@@ -15,7 +16,7 @@
 
 namespace tessera::palette {
 
-constexpr int kModelFormatVersion = 1;
+constexpr int kModelFormatVersion = 2;  // 2: the MLP ensemble is stored merged
 
 struct CvFigures {
     double r = 0, mae = 0, mse = 0;
@@ -26,7 +27,8 @@ struct Model {
     Standardizer scaler;
     LinearModel lasso;
     double lambda = 0;
-    std::vector<Mlp> nets;
+    Mlp mlp;            // the merged ensemble; no hidden units when blend == 1
+    int ensemble = 0;   // how many nets were merged into it
     double blend = 1;  // weight of the LASSO part
     double train_mean = 0;
     int train_count = 0;

@@ -15,12 +15,18 @@ Standardizer Standardizer::fit(const Eigen::MatrixXd& x) {
         s.mean[j] = m;
         s.scale[j] = var > 1e-20 ? std::sqrt(var) : 1.0;
     }
+    s.set_inverse();
     return s;
+}
+
+void Standardizer::set_inverse() {
+    inv_scale.resize(scale.size());
+    for (size_t j = 0; j < scale.size(); ++j) inv_scale[j] = 1.0 / scale[j];
 }
 
 Eigen::MatrixXd Standardizer::apply(const Eigen::MatrixXd& x) const {
     Eigen::MatrixXd z(x.rows(), x.cols());
-    for (Eigen::Index j = 0; j < x.cols(); ++j) z.col(j) = (x.col(j).array() - mean[j]) / scale[j];
+    for (Eigen::Index j = 0; j < x.cols(); ++j) z.col(j) = (x.col(j).array() - mean[j]) * inv_scale[j];
     return z;
 }
 

@@ -8,12 +8,15 @@ namespace tessera::palette {
 
 struct Standardizer {
     std::vector<double> mean, scale;
+    std::vector<double> inv_scale;  // 1 / scale, so that rating multiplies (set by fit and set_inverse)
+
+    void set_inverse();
 
     static Standardizer fit(const Eigen::MatrixXd& x);
     Eigen::MatrixXd apply(const Eigen::MatrixXd& x) const;
     // In place on one row of raw features.
     void apply(double* row) const {
-        for (size_t j = 0; j < mean.size(); ++j) row[j] = (row[j] - mean[j]) / scale[j];
+        for (size_t j = 0; j < mean.size(); ++j) row[j] = (row[j] - mean[j]) * inv_scale[j];
     }
 };
 

@@ -28,21 +28,16 @@ HueStatistics hue_for(const std::vector<PaletteRow>& rows, const std::vector<int
     return estimate_hue_statistics(p);
 }
 
-std::vector<Mlp> train_nets(const Eigen::MatrixXd& z, const Eigen::VectorXd& y, const TrainOptions& opt,
-                            std::uint64_t label) {
+// The ensemble of opt.nets nets, merged; no hidden units when opt.nets == 0.
+Mlp train_ensemble(const Eigen::MatrixXd& z, const Eigen::VectorXd& y, const TrainOptions& opt, std::uint64_t label) {
+    if (opt.nets == 0) return Mlp{};
     std::vector<Mlp> nets;
     const Rng base(opt.seed);
     for (int k = 0; k < opt.nets; ++k) {
         Rng rng = base.derive(label * 1000 + k);
         nets.push_back(train_mlp(z, y, opt.mlp, rng));
     }
-    return nets;
-}
-
-double mlp_mean(const std::vector<Mlp>& nets, const Eigen::VectorXf& z) {
-    double s = 0;
-    for (const auto& n : nets) s += n.predict(z.data());
-    return s / nets.size();
+    return merge_ensemble(nets);
 }
 
 CvFigures figures(const std::vector<double>& p, const std::vector<double>& y) {
@@ -91,12 +86,12 @@ Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette
         Eigen::VectorXd ytr(tr.size());
         for (size_t i = 0; i < tr.size(); ++i) ytr[i] = y[tr[i]];
         const auto path = lasso_path(ztr, ytr, lambdas);
-        const auto nets = train_nets(ztr, ytr, opt, k + 1);
+        const Mlp ensemble = train_ensemble(ztr, ytr, opt, k + 1);
         std::lock_guard<std::mutex> lock(mu);
         for (size_t i = 0; i < te.size(); ++i) {
             const Eigen::VectorXd row = zte.row(i).transpose();
             for (size_t l = 0; l < lambdas.size(); ++l) lasso_pred[l][te[i]] = path[l].predict(row.data());
-            if (!nets.empty()) mlp_pred[te[i]] = mlp_mean(nets, row.cast<float>());
+            if (opt.nets > 0) mlp_pred[te[i]] = ensemble.predict(Eigen::VectorXf(row.cast<float>()).data());
         }
         progress("cross-validation fold " + std::to_string(++done) + "/" + std::to_string(opt.folds));
     };
@@ -155,7 +150,10 @@ Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette
     m.lasso = lasso_path(z_all, y_all, path_to_best).back();
     m.lambda = rep.lambda;
     m.blend = rep.blend;
-    if (rep.blend < 1) m.nets = train_nets(z_all, y_all, opt, 0);
+    if (rep.blend < 1) {
+        m.mlp = train_ensemble(z_all, y_all, opt, 0);
+        m.ensemble = opt.nets;
+    }
     m.train_mean = y_all.mean();
     m.train_count = n;
     m.data = opt.data_description;

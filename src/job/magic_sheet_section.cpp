@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "evcs/parallel.hpp"
 #include "job/image_input.hpp"
+#include "job/profile_key.hpp"
 
 namespace fs = std::filesystem;
 
@@ -129,13 +130,7 @@ MagicSheetJob parse_magic_sheet(TableReader& t, const std::string& name) {
     job.copies = static_cast<int>(copies);
     t.finish();
 
-    try {
-        job.profile = print::read_output_profile(
-            print::find_output_profile(profile_name, t.file().parent_path(), t.pos("profile")));
-    } catch (const Error& e) {
-        if (!e.pos().file.empty() && e.pos().file != t.file().string()) throw;  // an error inside the profile file
-        throw Error(t.path() + ": 'profile': " + e.message(), t.pos("profile"));
-    }
+    job.profile = load_profile(t, profile_name);
     if (dpi) {
         t.require(*dpi >= 72 && *dpi <= 9600, "dpi", "must be a whole number from 72 to 9600");
         job.profile.dpi = static_cast<int>(*dpi);

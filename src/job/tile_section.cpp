@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "core/atomic_file.hpp"
+#include "job/profile_key.hpp"
 #include "sampler/samples_csv.hpp"
 
 namespace tessera::job {
@@ -94,7 +95,16 @@ TileJob parse_tile(TableReader& t, const std::string& name) {
     tile.spec.width_mm = size[0];
     tile.spec.height_mm = size[1];
 
-    const double dpi = t.number("dpi").value_or(300.0);
+    const auto profile_name = t.string("profile");
+    std::optional<print::OutputProfile> profile;
+    if (profile_name) {
+        profile = load_profile(t, *profile_name);
+        const double printable_mm = (profile->page_width_pt - 2 * profile->margin_pt) / 72 * 25.4;
+        t.require(size[0] <= printable_mm + 1e-9, size_key,
+                  "makes the tile wider than the " + std::to_string(static_cast<int>(printable_mm)) +
+                      " mm that profile '" + profile->name + "' prints across");
+    }
+    const double dpi = t.number("dpi").value_or(profile ? profile->dpi : 300.0);
     t.require(dpi >= 10 && dpi <= 4800, "dpi", "must be between 10 and 4800");
     tile.spec.dpi = dpi;
     const auto repeat = t.choice("repeat", {"straight", "half-drop", "half-brick", "mirror"}).value_or("straight");
@@ -120,7 +130,6 @@ TileJob parse_tile(TableReader& t, const std::string& name) {
         tile.spec.background = t.colour("background").value_or(Rgb{1, 1, 1});
     }
     tile.export_samples = t.boolean("export_samples").value_or(false);
-    t.require(!t.has("profile"), "profile", "is not supported for tiles yet");
     t.require(!t.has("flow"), "flow", "([tile.flow]) is not supported yet");
 
     auto classes = t.tables("class");

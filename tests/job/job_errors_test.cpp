@@ -49,6 +49,8 @@ TEST_CASE("bad job files give one positioned line, exit 2 and no output", "[job]
         {"duplicate key", good_tile("dpi = 300\n"), 10, ""},
         {"duplicate section name", good_tile() + "\n[[tile]]\nname = \"t\"\n", 16, "used by another"},
         {"later section", good_tile() + "\n[[coloring]]\nname = \"m\"\n", 0, "coloring"},
+        {"unknown profile", good_tile("profile = \"billboard\"\n"), 10, "billboard"},
+        {"tile wider than its profile", replaced(good_tile("profile = \"wallpaper-300dpi\"\n"), "size_mm = [40, 30]", "size_mm = [600, 30]"), 7, "508 mm"},
         {"version missing", "[[tile]]\nname = \"t\"\n", 0, "version"},
     };
     for (const auto& c : cases) {

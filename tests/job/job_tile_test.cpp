@@ -94,3 +94,25 @@ TEST_CASE("a different seed gives a different layout", "[job][tile]") {
     REQUIRE(test::tessera("run '" + (dir.path / "b.toml").string() + "' --quiet --out '" + (dir.path / "b").string() + "'").exit_code == 0);
     CHECK(test::read_file(dir.path / "a/garden.samples.csv") != test::read_file(dir.path / "b/garden.samples.csv"));
 }
+
+TEST_CASE("a tile's profile sets its dpi unless the tile sets one", "[job][tile]") {
+    test::TempDir dir;
+    const std::string base = "version = 1\n[[tile]]\nname = \"t\"\nsize_mm = [25.4, 50.8]\nformats = [\"png\"]\n"
+                             "profile = \"fabric-150dpi\"\n";
+    const std::string cls = "[[tile.class]]\nelement = \"" + twemoji("leaf.svg") + "\"\nsize_mm = 5\n";
+    test::write_file(dir.path / "a.toml", base + cls);
+    test::write_file(dir.path / "b.toml", base + "dpi = 96\n" + cls);
+    for (const char* j : {"a", "b"})
+        REQUIRE(test::tessera("run '" + (dir.path / (std::string(j) + ".toml")).string() + "' --quiet --out '" +
+                              (dir.path / j).string() + "'").exit_code == 0);
+    // PNG IHDR: width and height are the big-endian words at bytes 16 and 20.
+    auto size_of = [](const std::string& png) {
+        auto word = [&](std::size_t at) {
+            return (unsigned(static_cast<unsigned char>(png[at])) << 24) | (unsigned(static_cast<unsigned char>(png[at + 1])) << 16) |
+                   (unsigned(static_cast<unsigned char>(png[at + 2])) << 8) | unsigned(static_cast<unsigned char>(png[at + 3]));
+        };
+        return std::make_pair(word(16), word(20));
+    };
+    CHECK(size_of(test::read_file(dir.path / "a/t.png")) == std::make_pair(150u, 300u));
+    CHECK(size_of(test::read_file(dir.path / "b/t.png")) == std::make_pair(96u, 192u));
+}

@@ -35,6 +35,8 @@ std::array<std::string, kFeatureCount> make_names() {
           "pairLabDistMax", "chromaMean", "chromaStdDev", "chromaMin", "chromaMax", "hueConcentration",
           "visibleFraction", "adjacentLightnessStepMean", "adjacentLightnessStepMax"})
         names[k++] = n;
+    for (const char* where : {"first", "middle", "last"})
+        for (int d = 1; d <= 3; ++d) names[k++] = std::string(where) + "Lab-D" + std::to_string(d);
     return names;
 }
 }  // namespace
@@ -171,6 +173,10 @@ void extract_features(const PaletteCoords& c, const HueStatistics& hue, double* 
     *f++ = static_cast<double>(vis) / n;
     *f++ = dl_sum / steps;
     *f++ = dl_max;
+    // Where the palette starts, turns and ends: order matters to raters (thesis §4.2), and
+    // these three colours exist for every size (the middle one is colour n/2, 0-based).
+    for (const int i : {0, n / 2, n - 1})
+        for (int d = 0; d < 3; ++d) *f++ = c.lab[i][d];
 }
 
 }  // namespace tessera::palette

@@ -11,7 +11,8 @@
 // Indices 121.. are additions of this implementation, also independent of the palette size:
 // harmony min/max, chroma gradation, CIELAB distances between neighbours and between all
 // pairs, LCh chroma statistics, chroma-weighted hue concentration, the fraction of visible
-// colours and lightness steps between neighbours.
+// colours, lightness steps between neighbours, and the CIELAB coordinates of the first, middle
+// and last colour (+0.004 in cross-validated r: the order of colours matters).
 //
 // Channel scales follow the 2011 code: RGB in [0,1]; HSV = (h/360, s, v); CHSV =
 // (s cos h, -s sin h, v); CIELAB = (L/100, a/128, b/128). Differences from 2011: CIELAB is
@@ -28,7 +29,7 @@
 namespace tessera::palette {
 
 constexpr int kThesisFeatureCount = 121;
-constexpr int kFeatureCount = 138;
+constexpr int kFeatureCount = 147;
 using FeatureVector = std::array<double, kFeatureCount>;
 
 // Names, in order (2011 names for the features shared with it).

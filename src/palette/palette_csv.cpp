@@ -72,8 +72,13 @@ std::vector<PaletteRow> read_palette_csv(const std::filesystem::path& file, bool
             }
         if (static_cast<int>(colour_col.size()) < k) break;
     }
-    for (size_t f = 0; f < header.size(); ++f)
-        if (trim(header[f].text) == "rating") rating_col = static_cast<int>(f);
+    for (size_t f = 0; f < header.size(); ++f) {
+        const std::string h = trim(header[f].text);
+        if (h == "rating") rating_col = static_cast<int>(f);
+        if (h == "c" + std::to_string(kMaxPaletteSize + 1))
+            throw Error("column " + h + ": a palette has at most " + std::to_string(kMaxPaletteSize) + " colours",
+                        {name, 1, header[f].column});
+    }
     if (colour_col.empty()) throw Error("missing column 'c1' (colour columns are c1, c2, ...)", {name, 1, 1});
     if (require_rating && rating_col < 0) throw Error("missing column 'rating'", {name, 1, 1});
 

@@ -43,6 +43,10 @@ TEST_CASE("read_palette_csv: quoted names, short rows, positioned errors", "[pal
         CHECK(e.pos().line == 1);
         CHECK(e.formatted().find("rating") != std::string::npos);
     }
+    std::string wide = "c1,c2,c3,c4,c5,c6,c7,c8,c9,c10,c11,c12,c13\n";
+    const auto too_wide = dir.path / "wide.csv";
+    test::write_file(too_wide, wide);
+    CHECK_THROWS_AS(read_palette_csv(too_wide, false), Error);
     const auto bad = dir.path / "bad.csv";
     test::write_file(bad, "c1,c2,rating\n#000000,#FFFFFF,3\n#000000,#GGGGGG,3\n");
     try {

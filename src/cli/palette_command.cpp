@@ -2,9 +2,7 @@
 // suggest, reorder and customize are named in the CLI contract but not implemented yet:
 // they are a usage error (exit 2), never a silent success.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <unistd.h>
 
 #include "cli/options.hpp"

@@ -52,6 +52,9 @@ Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette
     const auto t0 = std::chrono::steady_clock::now();
     const int n = static_cast<int>(rows.size());
     if (n < 2 * opt.folds) throw Error("too few rated palettes to train (" + std::to_string(n) + ")");
+    if (opt.folds < 2 || opt.nets < 0 || opt.mlp.hidden < 1 || opt.nets * opt.mlp.hidden > kMaxHidden)
+        throw Error("training needs at least 2 folds and at most " + std::to_string(kMaxHidden) +
+                    " hidden units in all nets together");
     std::vector<double> y(n);
     for (int i = 0; i < n; ++i) y[i] = rows[i].rating;
     std::vector<int> all(n);

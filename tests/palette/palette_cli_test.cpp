@@ -106,3 +106,34 @@ TEST_CASE("palette eval with the default model on a slice of the MTurk training 
     CHECK(json_number(r.out, "mse") < 0.6 * json_number(r.out, "baseline_mse"));
     CHECK(json_number(r.out, "mae") < json_number(r.out, "baseline_mae"));
 }
+
+TEST_CASE("palette train: a tiny run writes a model that rate and eval read", "[palette][cli]") {
+    test::TempDir dir;
+    const std::string all = test::read_file(kMturk);
+    size_t cut = 0;
+    for (int lines = 0; lines < 151; ++lines) cut = all.find('\n', cut) + 1;
+    const auto csv = dir.path / "small.csv";
+    test::write_file(csv, all.substr(0, cut));
+    const auto model = dir.path / "m";
+    const auto t = test::tessera("palette train --data '" + csv.string() + "' --out '" + model.string() +
+                                 "' --folds 3 --nets 1 --hidden 4 --epochs 2 --json");
+    INFO(t.err);
+    REQUIRE(t.exit_code == 0);
+    CHECK(t.out.front() == '{');
+    CHECK(std::isfinite(json_number(t.out, "cv_r")));
+    CHECK(json_number(t.out, "n") == 150);
+    const auto r = test::tessera("palette rate --json --model '" + model.string() + "' --palette \"#102030 #A0B0C0\"");
+    REQUIRE(r.exit_code == 0);
+    CHECK(json_number(r.out, "rating") >= 1);
+    const auto e = test::tessera("palette eval --json --model '" + model.string() + "' --data '" + csv.string() + "'");
+    REQUIRE(e.exit_code == 0);
+    CHECK(json_number(e.out, "n") == 150);
+
+    const auto unrated = dir.path / "unrated.csv";
+    test::write_file(unrated, "c1,c2\n#000000,#FFFFFF\n");
+    const auto bad = test::tessera("palette train --data '" + unrated.string() + "' --out '" + model.string() + "'");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find(unrated.string() + ":1:") != std::string::npos);
+    CHECK(test::tessera("palette train --data '" + csv.string() + "' --out '" + model.string() + "' --nets 9 --hidden 64")
+              .exit_code == 2);
+}

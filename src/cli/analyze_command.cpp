@@ -10,6 +10,7 @@
 #include "cli/options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/json.hpp"
 #include "sampler/analysis.hpp"
 #include "sampler/samples_csv.hpp"
 
@@ -40,50 +41,27 @@ sampler::Domain bounding_box(std::vector<sampler::Sample>& samples, const std::s
     return {x1 - x0, y1 - y0, false};
 }
 
-std::string num(double v) {
-    if (!std::isfinite(v)) return "null";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
-}
-
-std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (const unsigned char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\', out += static_cast<char>(c);
-        } else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-        } else {
-            out += static_cast<char>(c);
-        }
-    }
-    return out + "\"";
-}
-
 std::string stats_json(const SetStats& s) {
-    return "\"count\": " + std::to_string(s.count) + ", \"min_spacing_mm\": " + num(s.min_spacing_mm) +
-           ", \"nn_mean_normalized\": " + num(s.nn_mean_normalized) +
-           ", \"low_frequency_ratio\": " + num(s.low_frequency_ratio);
+    return "\"count\": " + std::to_string(s.count) + ", \"min_spacing_mm\": " + json_number(s.min_spacing_mm) +
+           ", \"nn_mean_normalized\": " + json_number(s.nn_mean_normalized) +
+           ", \"low_frequency_ratio\": " + json_number(s.low_frequency_ratio);
 }
 
 std::string to_json(const std::string& file, const Analysis& a, const std::string& png) {
     std::ostringstream o;
-    o << "{\"file\": " << quoted(file) << ", \"tile_mm\": [" << num(a.domain.width) << ", " << num(a.domain.height)
+    o << "{\"file\": " << json_string(file) << ", \"tile_mm\": [" << json_number(a.domain.width) << ", " << json_number(a.domain.height)
       << "], \"toroidal\": " << (a.domain.toroidal ? "true" : "false") << ", " << stats_json(a.all)
       << ", \"overlapping_pairs\": " << a.overlapping_pairs << ", \"classes\": [";
     for (std::size_t c = 0; c < a.classes.size(); ++c)
         o << (c ? ", " : "") << "{\"class\": " << c << ", \"share\": "
-          << num(static_cast<double>(a.classes[c].count) / a.all.count) << ", " << stats_json(a.classes[c]) << "}";
+          << json_number(static_cast<double>(a.classes[c].count) / a.all.count) << ", " << stats_json(a.classes[c]) << "}";
     o << "], \"radial_spectrum\": {\"frequency\": [";
-    for (std::size_t i = 0; i < a.radial.freq.size(); ++i) o << (i ? ", " : "") << num(a.radial.freq[i]);
+    for (std::size_t i = 0; i < a.radial.freq.size(); ++i) o << (i ? ", " : "") << json_number(a.radial.freq[i]);
     o << "], \"power\": [";
-    for (std::size_t i = 0; i < a.radial.mean.size(); ++i) o << (i ? ", " : "") << num(a.radial.mean[i]);
+    for (std::size_t i = 0; i < a.radial.mean.size(); ++i) o << (i ? ", " : "") << json_number(a.radial.mean[i]);
     o << "], \"anisotropy_db\": [";
-    for (std::size_t i = 0; i < a.radial.anisotropy_db.size(); ++i) o << (i ? ", " : "") << num(a.radial.anisotropy_db[i]);
-    o << "]}, \"spectrum_png\": " << (png.empty() ? "null" : quoted(png)) << "}\n";
+    for (std::size_t i = 0; i < a.radial.anisotropy_db.size(); ++i) o << (i ? ", " : "") << json_number(a.radial.anisotropy_db[i]);
+    o << "]}, \"spectrum_png\": " << (png.empty() ? "null" : json_string(png)) << "}\n";
     return o.str();
 }
 
@@ -137,8 +115,8 @@ int analyze_command(const Args& args) {
         for (std::size_t i = 0; i < samples.size(); ++i) {
             const auto& p = samples[i].p;
             if (p.x < 0 || p.y < 0 || p.x > domain.width || p.y > domain.height)
-                throw Error("the sample at (" + num(p.x) + ", " + num(p.y) + ") lies outside the " + num(domain.width) +
-                                " x " + num(domain.height) + " mm tile given by --size",
+                throw Error("the sample at (" + json_number(p.x) + ", " + json_number(p.y) + ") lies outside the " + json_number(domain.width) +
+                                " x " + json_number(domain.height) + " mm tile given by --size",
                             {file, lines[i]});
         }
     } else {

@@ -8,6 +8,7 @@
 #include "cli/options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/json.hpp"
 #include "palette/evaluation.hpp"
 #include "palette/model.hpp"
 #include "palette/palette_csv.hpp"
@@ -28,12 +29,6 @@ const char* kUsage =
     "  suggest, reorder, customize   not implemented yet\n\n"
     "`tessera palette VERB --help` describes a verb. The default model is models/default of\n"
     "the source tree tessera was built from.\n";
-
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
 
 std::string json_colours(const Palette& p) {
     std::string s = "[";
@@ -66,10 +61,10 @@ int rate(const Args& args) {
         for (size_t i = 0; i < rows.size(); ++i) {
             const double r = m.rate(rows[i].palette);
             if (json)
-                text += std::string(i ? ", " : "") + "{\"line\": " + std::to_string(rows[i].line) + ", \"rating\": " + num(r) +
+                text += std::string(i ? ", " : "") + "{\"line\": " + std::to_string(rows[i].line) + ", \"rating\": " + json_number(r) +
                         ", \"colors\": " + json_colours(rows[i].palette) + "}";
             else
-                text += std::to_string(rows[i].line) + "," + palette_to_hex_list(rows[i].palette) + "," + num(r) + "\n";
+                text += std::to_string(rows[i].line) + "," + palette_to_hex_list(rows[i].palette) + "," + json_number(r) + "\n";
         }
         if (json) text += "]}\n";
         if (out.empty()) std::cout << text;
@@ -78,8 +73,8 @@ int rate(const Args& args) {
     }
     const Palette p = parse_palette(palette_text);
     const double r = load(model_path).rate(p);
-    if (json) std::cout << "{\"rating\": " << num(r) << ", \"colors\": " << json_colours(p) << "}\n";
-    else std::cout << num(r) << "\n";
+    if (json) std::cout << "{\"rating\": " << json_number(r) << ", \"colors\": " << json_colours(p) << "}\n";
+    else std::cout << json_number(r) << "\n";
     return 0;
 }
 
@@ -101,11 +96,11 @@ int eval(const Args& args) {
     }
     const Evaluation e = evaluate(pred, actual, m.train_mean);
     if (vm.count("json"))
-        std::cout << "{\"n\": " << e.n << ", \"r\": " << num(e.r) << ", \"mae\": " << num(e.mae) << ", \"mse\": " << num(e.mse)
-                  << ", \"baseline_mae\": " << num(e.baseline_mae) << ", \"baseline_mse\": " << num(e.baseline_mse) << "}\n";
+        std::cout << "{\"n\": " << e.n << ", \"r\": " << json_number(e.r) << ", \"mae\": " << json_number(e.mae) << ", \"mse\": " << json_number(e.mse)
+                  << ", \"baseline_mae\": " << json_number(e.baseline_mae) << ", \"baseline_mse\": " << json_number(e.baseline_mse) << "}\n";
     else
-        std::cout << "n " << e.n << "\nr " << num(e.r) << "\nmae " << num(e.mae) << " (baseline " << num(e.baseline_mae)
-                  << ")\nmse " << num(e.mse) << " (baseline " << num(e.baseline_mse) << ")\n";
+        std::cout << "n " << e.n << "\nr " << json_number(e.r) << "\nmae " << json_number(e.mae) << " (baseline " << json_number(e.baseline_mae)
+                  << ")\nmse " << json_number(e.mse) << " (baseline " << json_number(e.baseline_mse) << ")\n";
     return 0;
 }
 
@@ -160,20 +155,20 @@ int train(const Args& args) {
     const Model m = train_model(rows, hue_palettes, opt, progress, &rep);
     save_model(m, out);
     if (vm.count("json")) {
-        std::cout << "{\"n\": " << rows.size() << ", \"folds\": " << opt.folds << ", \"lambda\": " << num(rep.lambda)
-                  << ", \"blend\": " << num(rep.blend) << ", \"cv_r\": " << num(rep.chosen.r) << ", \"cv_mae\": "
-                  << num(rep.chosen.mae) << ", \"cv_mse\": " << num(rep.chosen.mse) << ", \"lasso_cv_r\": " << num(rep.lasso.r)
-                  << ", \"mlp_cv_r\": " << num(rep.mlp.r) << ", \"seconds\": " << num(rep.seconds) << "}\n";
+        std::cout << "{\"n\": " << rows.size() << ", \"folds\": " << opt.folds << ", \"lambda\": " << json_number(rep.lambda)
+                  << ", \"blend\": " << json_number(rep.blend) << ", \"cv_r\": " << json_number(rep.chosen.r) << ", \"cv_mae\": "
+                  << json_number(rep.chosen.mae) << ", \"cv_mse\": " << json_number(rep.chosen.mse) << ", \"lasso_cv_r\": " << json_number(rep.lasso.r)
+                  << ", \"mlp_cv_r\": " << json_number(rep.mlp.r) << ", \"seconds\": " << json_number(rep.seconds) << "}\n";
     } else {
         std::cout << opt.folds << "-fold cross-validation on " << rows.size() << " palettes\n"
-                  << "  LASSO (lambda " << num(rep.lambda) << "): r " << num(rep.lasso.r) << ", MAE " << num(rep.lasso.mae)
-                  << ", MSE " << num(rep.lasso.mse) << "\n";
+                  << "  LASSO (lambda " << json_number(rep.lambda) << "): r " << json_number(rep.lasso.r) << ", MAE " << json_number(rep.lasso.mae)
+                  << ", MSE " << json_number(rep.lasso.mse) << "\n";
         if (opt.nets > 0)
-            std::cout << "  MLP ensemble (" << opt.nets << " x " << opt.mlp.hidden << " hidden): r " << num(rep.mlp.r)
-                      << ", MAE " << num(rep.mlp.mae) << ", MSE " << num(rep.mlp.mse) << "\n";
-        std::cout << "  chosen blend (LASSO weight " << num(rep.blend) << "): r " << num(rep.chosen.r) << ", MAE "
-                  << num(rep.chosen.mae) << ", MSE " << num(rep.chosen.mse) << "\n"
-                  << "wrote " << out << " in " << num(rep.seconds) << " s\n";
+            std::cout << "  MLP ensemble (" << opt.nets << " x " << opt.mlp.hidden << " hidden): r " << json_number(rep.mlp.r)
+                      << ", MAE " << json_number(rep.mlp.mae) << ", MSE " << json_number(rep.mlp.mse) << "\n";
+        std::cout << "  chosen blend (LASSO weight " << json_number(rep.blend) << "): r " << json_number(rep.chosen.r) << ", MAE "
+                  << json_number(rep.chosen.mae) << ", MSE " << json_number(rep.chosen.mse) << "\n"
+                  << "wrote " << out << " in " << json_number(rep.seconds) << " s\n";
     }
     return 0;
 }

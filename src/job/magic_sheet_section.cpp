@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/json.hpp"
 #include "evcs/parallel.hpp"
 #include "job/image_input.hpp"
 #include "job/profile_key.hpp"
@@ -37,25 +38,8 @@ std::vector<fs::path> input_files(TableReader& t, const std::string& key) {
     return out;
 }
 
-std::string number(double v) {
-    if (!std::isfinite(v)) return "null";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6f", v);
-    return buf;
-}
-
 std::string figures_json(const evcs::SheetFigures& f) {
-    return "{\"mssim\": " + number(f.mssim) + ", \"psnr_db\": " + number(f.psnr_db) + "}";
-}
-
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (const char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) < 32) continue;
-        out += c;
-    }
-    return out + "\"";
+    return "{\"mssim\": " + json_number(f.mssim) + ", \"psnr_db\": " + json_number(f.psnr_db) + "}";
 }
 
 std::string sheet_name(std::size_t k) { return k == 0 ? "common" : "share" + std::to_string(k); }
@@ -83,12 +67,12 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
     o << "  ],\n  \"stacks\": [\n";
     for (std::size_t i = 0; i < set.stacks.size(); ++i)
         o << "    {\"stack\": \"stack" << i + 1 << "\", \"sheets\": [\"common\", \"share" << i + 1
-          << "\"], \"secret_correlation\": " << number(r.stack_secret_correlation[i]) << "}"
+          << "\"], \"secret_correlation\": " << json_number(r.stack_secret_correlation[i]) << "}"
           << (i + 1 < set.stacks.size() ? "," : "") << "\n";
-    o << "  ],\n  \"leakage_bits_per_block\": {\"without_optimization\": " << number(r.leakage_unoptimised);
+    o << "  ],\n  \"leakage_bits_per_block\": {\"without_optimization\": " << json_number(r.leakage_unoptimised);
     if (!r.optimised.empty())
-        o << ", \"with_optimization\": " << number(r.leakage_optimised)
-          << ", \"bound\": " << number(evcs::OptimiseOptions{}.max_leakage) << ", \"guard_retries\": " << r.leakage_retries
+        o << ", \"with_optimization\": " << json_number(r.leakage_optimised)
+          << ", \"bound\": " << json_number(evcs::OptimiseOptions{}.max_leakage) << ", \"guard_retries\": " << r.leakage_retries
           << ", \"guard_fell_back\": " << (r.leakage_fallback ? "true" : "false");
     o << "}\n}\n";
     return o.str();

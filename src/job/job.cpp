@@ -27,6 +27,21 @@ std::string section_name(TableReader& t, std::set<std::string>& names) {
     return *name;
 }
 
+// An output must never replace a file the job reads (or the job file itself), nor another
+// section's output (names such as "a-common" and "a" can collide).
+void check_no_input_overwritten(const fs::path& output_dir, const std::vector<std::pair<std::string, SourcePos>>& outputs,
+                                std::vector<fs::path> inputs, const fs::path& job_file) {
+    inputs.push_back(job_file);
+    std::set<fs::path> read;
+    for (const auto& p : inputs) read.insert(fs::weakly_canonical(p));
+    std::set<fs::path> written;
+    for (const auto& [name, pos] : outputs) {
+        const fs::path out = fs::weakly_canonical(output_dir / name);
+        if (read.count(out)) throw Error("output " + out.string() + " would overwrite an input of this job", pos);
+        if (!written.insert(out).second) throw Error("output " + out.string() + " is written by another section too", pos);
+    }
+}
+
 toml::table parse_toml(const fs::path& file) {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) throw Error("no such job file", {file.string()});
@@ -55,19 +70,26 @@ Job parse_job(const fs::path& file, const RunOptions& options) {
         top.require(!top.has(later), later, std::string("sections ([[") + later + "]]) are not supported yet");
 
     std::set<std::string> names;
+    std::vector<std::pair<std::string, SourcePos>> outputs;  // every file the job will write
+    auto plan = [&](const std::vector<std::string>& files, const SourcePos& pos) {
+        for (const auto& f : files) outputs.emplace_back(f, pos);
+    };
     for (auto& t : top.tables("tile")) {
         const std::string name = section_name(t, names);
         job.tiles.push_back(parse_tile(t, name));
+        plan(tile_outputs(job.tiles.back()), t.pos("name"));
     }
     for (auto& t : top.tables("magic_sheet")) {
         const std::string name = section_name(t, names);
         job.magic_sheets.push_back(parse_magic_sheet(t, name));
+        plan(magic_sheet_outputs(job.magic_sheets.back()), t.pos("name"));
     }
     top.finish();
     if (job.tiles.empty() && job.magic_sheets.empty())
         throw Error("job has no sections: add a [[tile]] or a [[magic_sheet]]", {file.string()});
 
     job.context.output_dir = options.out_dir ? *options.out_dir : file.parent_path() / output_dir;
+    check_no_input_overwritten(job.context.output_dir, outputs, top.inputs(), file);
     job.context.seed = static_cast<std::uint64_t>(seed);
     job.context.threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     job.context.progress = !options.quiet && ::isatty(STDERR_FILENO);

@@ -23,21 +23,6 @@ constexpr int kMaxShares = 16;
 constexpr int kMaxCopies = 20;
 
 // Paths in an array key, relative to the job file, each an existing file.
-std::vector<fs::path> input_files(TableReader& t, const std::string& key) {
-    const auto names = t.strings(key);
-    t.require(names.has_value(), key, "is required (an array of image files)");
-    std::vector<fs::path> out;
-    for (std::size_t i = 0; i < names->size(); ++i) {
-        const std::string& n = (*names)[i];
-        const fs::path p = fs::path(n).is_absolute() ? fs::path(n) : t.file().parent_path() / n;
-        std::error_code ec;
-        t.require(!n.empty() && fs::is_regular_file(p, ec), key,
-                  "item " + std::to_string(i + 1) + ": no such file: " + p.string());
-        out.push_back(p);
-    }
-    return out;
-}
-
 std::string figures_json(const evcs::SheetFigures& f) {
     return "{\"mssim\": " + json_number(f.mssim) + ", \"psnr_db\": " + json_number(f.psnr_db) + "}";
 }
@@ -98,8 +83,8 @@ MagicSheetJob parse_magic_sheet(TableReader& t, const std::string& name) {
     job.inputs.halftone = halftone == "zhou-fang" ? evcs::Halftone::zhou_fang : evcs::Halftone::ostromoukhov;
     const auto common = t.input_file("common");
     t.require(common.has_value(), "common", "is required (the common share's cover image)");
-    const std::vector<fs::path> shares = input_files(t, "shares");
-    const std::vector<fs::path> secrets = input_files(t, "secrets");
+    const std::vector<fs::path> shares = t.input_files("shares");
+    const std::vector<fs::path> secrets = t.input_files("secrets");
     t.require(!shares.empty() && shares.size() <= kMaxShares, "shares", "must list 1 to 16 cover images");
     t.require(secrets.size() == shares.size(), "secrets",
               "must list one secret per share (" + std::to_string(shares.size()) + "), not " +
@@ -154,24 +139,33 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
 
     // Everything is produced in memory first (one file per task, on every core), so a failure
     // leaves no partial set behind.
-    std::vector<std::pair<fs::path, std::function<std::string()>>> tasks;
+    // In the order of magic_sheet_outputs().
+    std::vector<std::function<std::string()>> tasks;
     for (std::size_t k = 0; k < set.sheets.size(); ++k) {
-        const std::string stem = job.name + "-" + sheet_name(k);
-        tasks.emplace_back(context.output(stem, ".pdf"), [&, k] {
+        tasks.emplace_back([&, k] {
             return print::share_pdf(set.sheets[k], job.layout, job.profile, job.name + ": " + sheet_name(k),
                                     job.copies);
         });
-        tasks.emplace_back(context.output(stem, ".png"), [&, k] { return png_bytes(set.sheets[k]); });
+        tasks.emplace_back([&, k] { return png_bytes(set.sheets[k]); });
     }
-    for (std::size_t i = 0; i < set.stacks.size(); ++i)
-        tasks.emplace_back(context.output(job.name + "-stack" + std::to_string(i + 1), ".png"),
-                           [&, i] { return png_bytes(set.stacks[i]); });
-    tasks.emplace_back(context.output(job.name, ".report.json"), [&] { return report_json(job, set); });
-    std::vector<std::pair<fs::path, std::string>> files(tasks.size());
-    evcs::parallel_for(static_cast<int>(tasks.size()), options.threads, [&](int t) {
-        files[t] = {tasks[t].first, tasks[t].second()};
-    });
-    for (const auto& [path, bytes] : files) write_file_atomic(path, bytes);
+    for (std::size_t i = 0; i < set.stacks.size(); ++i) tasks.emplace_back([&, i] { return png_bytes(set.stacks[i]); });
+    tasks.emplace_back([&] { return report_json(job, set); });
+    const std::vector<std::string> names = magic_sheet_outputs(job);
+    if (names.size() != tasks.size()) throw std::logic_error("magic sheet outputs out of step with their list");
+    std::vector<std::string> files(tasks.size());
+    evcs::parallel_for(static_cast<int>(tasks.size()), options.threads, [&](int t) { files[t] = tasks[t](); });
+    for (std::size_t i = 0; i < files.size(); ++i) write_file_atomic(context.output_dir / names[i], files[i]);
+}
+
+std::vector<std::string> magic_sheet_outputs(const MagicSheetJob& job) {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k <= job.inputs.covers.size(); ++k) {
+        names.push_back(job.name + "-" + sheet_name(k) + ".pdf");
+        names.push_back(job.name + "-" + sheet_name(k) + ".png");
+    }
+    for (std::size_t i = 1; i <= job.inputs.secrets.size(); ++i) names.push_back(job.name + "-stack" + std::to_string(i) + ".png");
+    names.push_back(job.name + ".report.json");
+    return names;
 }
 
 }  // namespace tessera::job

@@ -27,5 +27,7 @@ MagicSheetJob parse_magic_sheet(TableReader& table, const std::string& name);
 // Writes <name>-common.pdf, <name>-share1.pdf ..., PNG previews <name>-common.png,
 // <name>-shareI.png, <name>-stackI.png, and <name>.report.json.
 void run_magic_sheet(const MagicSheetJob& job, const Context& context);
+// The names of the files run_magic_sheet writes into the output folder.
+std::vector<std::string> magic_sheet_outputs(const MagicSheetJob& job);
 
 }  // namespace tessera::job

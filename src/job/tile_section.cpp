@@ -165,4 +165,11 @@ void run_tile(const TileJob& tile, const Context& context) {
     if (tile.export_samples) write_file_atomic(context.output(tile.name, ".samples.csv"), sampler::format_samples_csv(samples));
 }
 
+std::vector<std::string> tile_outputs(const TileJob& tile) {
+    std::vector<std::string> names;
+    for (const auto f : tile.formats) names.push_back(tile.name + print::extension(f));
+    if (tile.export_samples) names.push_back(tile.name + ".samples.csv");
+    return names;
+}
+
 }  // namespace tessera::job

@@ -26,5 +26,7 @@ struct TileJob {
 // so an unreadable SVG fails before anything is written).
 TileJob parse_tile(TableReader& table, const std::string& name);
 void run_tile(const TileJob& tile, const Context& context);
+// The names of the files run_tile writes into the output folder.
+std::vector<std::string> tile_outputs(const TileJob& tile);
 
 }  // namespace tessera::job

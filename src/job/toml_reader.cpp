@@ -11,7 +11,12 @@ SourcePos position(const fs::path& file, const toml::source_region& region) {
 }
 
 TableReader::TableReader(const toml::table& table, fs::path file, std::string path)
-    : table_(&table), file_(std::move(file)), path_(std::move(path)) {}
+    : table_(&table), file_(std::move(file)), path_(std::move(path)),
+      inputs_(std::make_shared<std::vector<fs::path>>()) {}
+
+static fs::path resolve(const fs::path& job_file, const std::string& name) {
+    return fs::path(name).is_absolute() ? fs::path(name) : job_file.parent_path() / name;
+}
 
 SourcePos TableReader::pos() const { return position(file_, table_->source()); }
 
@@ -115,10 +120,26 @@ std::optional<fs::path> TableReader::input_file(const std::string& key) {
     auto v = string(key);
     if (!v) return std::nullopt;
     require(!v->empty(), key, "is empty");
-    const fs::path p = fs::path(*v).is_absolute() ? fs::path(*v) : file_.parent_path() / *v;
+    const fs::path p = resolve(file_, *v);
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) throw Error(path_ + ": '" + key + "': no such file: " + p.string(), pos(key));
+    inputs_->push_back(p);
     return p;
+}
+
+std::vector<fs::path> TableReader::input_files(const std::string& key) {
+    const auto names = strings(key);
+    require(names.has_value(), key, "is required (an array of files)");
+    std::vector<fs::path> out;
+    for (std::size_t i = 0; i < names->size(); ++i) {
+        const std::string& n = (*names)[i];
+        const fs::path p = resolve(file_, n);
+        std::error_code ec;
+        require(!n.empty() && fs::is_regular_file(p, ec), key, "item " + std::to_string(i + 1) + ": no such file: " + p.string());
+        inputs_->push_back(p);
+        out.push_back(p);
+    }
+    return out;
 }
 
 std::vector<TableReader> TableReader::tables(const std::string& key) {
@@ -131,6 +152,7 @@ std::vector<TableReader> TableReader::tables(const std::string& key) {
         const toml::table* t = (*a)[i].as_table();
         if (!t) throw Error(path_ + ": '" + key + "' must be an array of tables", position(file_, (*a)[i].source()));
         out.emplace_back(*t, file_, path_ + " " + key + " " + std::to_string(i + 1));
+        out.back().inputs_ = inputs_;
     }
     return out;
 }
@@ -140,7 +162,9 @@ std::optional<TableReader> TableReader::table(const std::string& key) {
     if (!n) return std::nullopt;
     const toml::table* t = n->as_table();
     if (!t) type_error(key, "a table");
-    return TableReader(*t, file_, path_ + " " + key);
+    TableReader child(*t, file_, path_ + " " + key);
+    child.inputs_ = inputs_;
+    return child;
 }
 
 void TableReader::finish() const {

@@ -3,6 +3,7 @@
 // FILE:LINE:COL of the offending node.
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -35,6 +36,10 @@ public:
     std::optional<Rgb> colour(const std::string& key);  // "#RRGGBB"
     // A path relative to the job file's folder, which must name an existing regular file.
     std::optional<std::filesystem::path> input_file(const std::string& key);
+    // An array of such paths (required; may be empty).
+    std::vector<std::filesystem::path> input_files(const std::string& key);
+    // Every input file resolved so far through this reader and the readers of its sub-tables.
+    const std::vector<std::filesystem::path>& inputs() const { return *inputs_; }
     // An array of tables (e.g. [[tile.class]]); an empty vector when absent.
     std::vector<TableReader> tables(const std::string& key);
     std::optional<TableReader> table(const std::string& key);
@@ -56,6 +61,7 @@ private:
     std::filesystem::path file_;
     std::string path_;
     std::set<std::string> used_;
+    std::shared_ptr<std::vector<std::filesystem::path>> inputs_;  // shared with sub-tables
 };
 
 SourcePos position(const std::filesystem::path& file, const toml::source_region& region);

@@ -8,14 +8,15 @@
 
 namespace tessera::print {
 
-namespace {
-
-std::filesystem::path with_suffix(std::filesystem::path stem, const char* ext) {
-    stem += ext;
-    return stem;
+const char* extension(TileFormat f) {
+    switch (f) {
+        case TileFormat::Pdf: return ".pdf";
+        case TileFormat::Svg: return ".svg";
+        case TileFormat::Png: return ".png";
+        case TileFormat::Tiff: return ".tiff";
+    }
+    return "";
 }
-
-}  // namespace
 
 void write_tile(const TileSpec& spec, const std::vector<TileClass>& classes, const std::vector<Placement>& placements,
                 const std::filesystem::path& stem, const std::vector<TileFormat>& formats) {
@@ -24,11 +25,13 @@ void write_tile(const TileSpec& spec, const std::vector<TileClass>& classes, con
     const Scene scene = layout_tile(spec, classes, placements);
     const std::vector<ElementRenderer> renderers = open_renderers(classes);
     for (TileFormat f : formats) {
+        std::filesystem::path file = stem;
+        file += extension(f);
         switch (f) {
-            case TileFormat::Pdf: write_pdf(with_suffix(stem, ".pdf"), scene, renderers); break;
-            case TileFormat::Svg: write_svg(with_suffix(stem, ".svg"), scene, renderers); break;
-            case TileFormat::Png: write_png(with_suffix(stem, ".png"), rasterise(scene, renderers, spec)); break;
-            case TileFormat::Tiff: write_tiff(with_suffix(stem, ".tiff"), rasterise(scene, renderers, spec)); break;
+            case TileFormat::Pdf: write_pdf(file, scene, renderers); break;
+            case TileFormat::Svg: write_svg(file, scene, renderers); break;
+            case TileFormat::Png: write_png(file, rasterise(scene, renderers, spec)); break;
+            case TileFormat::Tiff: write_tiff(file, rasterise(scene, renderers, spec)); break;
         }
     }
 }

@@ -34,6 +34,8 @@ struct TileSpec {
 };
 
 enum class TileFormat { Pdf, Svg, Png, Tiff };
+// ".pdf", ".svg", ".png", ".tiff": the suffix write_tile adds to the stem.
+const char* extension(TileFormat f);
 
 // Writes stem.pdf, stem.svg, stem.png, stem.tiff (those asked for), each atomically.
 // Same inputs give byte-identical files. Throws tessera::Error if the raster would be too

@@ -31,6 +31,9 @@ struct Case {
 TEST_CASE("bad job files give one positioned line, exit 2 and no output", "[job][errors]") {
     test::TempDir dir;
     test::write_file(dir.path / "bad.svg", "<svg xmlns='http://www.w3.org/2000/svg'><rect width=");
+    std::filesystem::copy_file(leaf(), dir.path / "own.svg");
+    const std::string camera = (test::shared_dir() / "images/camera.png").string();
+    const std::string moon = (test::shared_dir() / "images/moon.png").string();
     const std::vector<Case> cases = {
         {"syntax error", "version = 1\n[[tile]\nname = \"t\"\n", 2, ""},
         {"unknown key", good_tile("colour = \"#FFFFFF\"\n"), 10, "unknown key 'colour'"},
@@ -51,6 +54,11 @@ TEST_CASE("bad job files give one positioned line, exit 2 and no output", "[job]
         {"later section", good_tile() + "\n[[coloring]]\nname = \"m\"\n", 0, "coloring"},
         {"unknown profile", good_tile("profile = \"billboard\"\n"), 10, "billboard"},
         {"tile wider than its profile", replaced(good_tile("profile = \"wallpaper-300dpi\"\n"), "size_mm = [40, 30]", "size_mm = [600, 30]"), 7, "508 mm"},
+        {"output overwrites an input", replaced(replaced(replaced(good_tile(), leaf(), "own.svg"), "output_dir = \"out\"", "output_dir = \".\""),
+                                               "name = \"t\"\nsize_mm = [40, 30]\ndpi = 72\nformats = [\"png\"]", "name = \"own\"\nsize_mm = [40, 30]\ndpi = 72\nformats = [\"svg\"]"), 6, "overwrite an input"},
+        {"two sections write one file", replaced(replaced(good_tile(), "formats = [\"png\"]", "formats = [\"pdf\"]"), "name = \"t\"", "name = \"x-common\"") +
+                                            "\n[[magic_sheet]]\nname = \"x\"\ncommon = \"" + camera + "\"\nshares = [\"" + moon +
+                                            "\"]\nsecrets = [\"" + camera + "\"]\n", 16, "another section"},
         {"version missing", "[[tile]]\nname = \"t\"\n", 0, "version"},
     };
     for (const auto& c : cases) {

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Retrains models/default, the palette rating model `tessera palette rate|eval` use when no
 # --model is given, from the MTurk training split (ratings) and the Kuler palettes (hue
-# statistics only) in ../shared. Deterministic: the same data and seed give the same file.
+# statistics only) in ../shared. The learners fit the per-rater normalised scores mapped to the
+# rating scale (--target user_normalized), which cross-validate better than the mean ratings.
+# Deterministic: the same data and seed give the same file.
 # About two minutes on 2 cores. Needs a built tessera (./scripts/setup.sh or cmake --build build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,5 +11,5 @@ shared=../shared/datasets/palettes
 ./build/tessera palette train \
   --data "$shared/mturk-train.csv" \
   --hue-data "$shared/kuler.csv" \
-  --folds 10 --nets 4 --hidden 32 --epochs 250 --learning-rate 0.003 --weight-decay 0.01 --seed 1 --jobs 2 \
+  --target user_normalized --folds 10 --nets 4 --hidden 32 --epochs 250 --learning-rate 0.003 --weight-decay 0.01 --seed 1 --jobs 2 \
   --out models/default "$@"

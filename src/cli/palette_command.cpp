@@ -110,6 +110,7 @@ int train(const Args& args) {
     std::string out;
     TrainOptions opt;
     std::uint64_t seed = opt.seed;
+    std::string target = "rating";
     desc.add_options()("data,d", po::value(&data)->multitoken()->required(), "rated palettes: CSV files with c1..cN and rating")(
         "hue-data", po::value(&hue_data)->multitoken(), "extra palettes for the hue statistics only (ratings unused)")(
         "out,o", po::value(&out)->required(), "model file to write")(
@@ -120,6 +121,8 @@ int train(const Args& args) {
         "weight-decay", po::value(&opt.mlp.weight_decay)->default_value(opt.mlp.weight_decay), "MLP L2 weight decay")(
         "learning-rate", po::value(&opt.mlp.learning_rate)->default_value(opt.mlp.learning_rate),
         "MLP initial learning rate (Adam, annealed to 0)")(
+        "target", po::value(&target)->default_value(target),
+        "what the learners fit: rating, or user_normalized mapped to the rating scale")(
         "seed", po::value(&seed)->default_value(seed), "random seed (folds, MLP initialisation and batches)")(
         "jobs,j", po::value(&opt.jobs)->default_value(opt.jobs), "threads for the cross-validation folds")(
         "quiet,q", "no progress on stderr")("json", "print the cross-validated figures as one JSON object");
@@ -130,6 +133,8 @@ int train(const Args& args) {
         !(opt.mlp.learning_rate > 0) || !(opt.mlp.weight_decay >= 0))
         throw Error("--nets >= 0, --hidden 1.." + std::to_string(kMaxHidden) + " (nets x hidden <= " + std::to_string(kMaxHidden) + ")" +
                     ", --epochs >= 1, --learning-rate > 0, --weight-decay >= 0");
+    if (target != "rating" && target != "user_normalized") throw Error("--target is rating or user_normalized");
+    opt.user_normalized_target = target == "user_normalized";
     opt.seed = seed;
     std::vector<PaletteRow> rows;
     std::string description;

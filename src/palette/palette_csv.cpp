@@ -63,7 +63,7 @@ std::vector<PaletteRow> read_palette_csv(const std::filesystem::path& file, bool
     if (!std::getline(in, line)) throw Error("empty file (expected a header with c1..cN)", {name, 1, 1});
     const auto header = split_csv(line);
     std::vector<int> colour_col;  // colour_col[k] = field index of c(k+1)
-    int rating_col = -1;
+    int rating_col = -1, normalized_col = -1;
     for (int k = 1; k <= kMaxPaletteSize; ++k) {
         for (size_t f = 0; f < header.size(); ++f)
             if (trim(header[f].text) == "c" + std::to_string(k)) {
@@ -75,6 +75,7 @@ std::vector<PaletteRow> read_palette_csv(const std::filesystem::path& file, bool
     for (size_t f = 0; f < header.size(); ++f) {
         const std::string h = trim(header[f].text);
         if (h == "rating") rating_col = static_cast<int>(f);
+        if (h == "user_normalized") normalized_col = static_cast<int>(f);
         if (h == "c" + std::to_string(kMaxPaletteSize + 1))
             throw Error("column " + h + ": a palette has at most " + std::to_string(kMaxPaletteSize) + " colours",
                         {name, 1, header[f].column});
@@ -106,17 +107,20 @@ std::vector<PaletteRow> read_palette_csv(const std::filesystem::path& file, bool
             row.palette.push(c, {name, line_no, fields[f].column});
         }
         if (row.palette.size == 0) throw Error("empty palette", {name, line_no, 1});
-        row.rating = std::numeric_limits<double>::quiet_NaN();
-        if (rating_col >= 0) {
-            if (rating_col >= static_cast<int>(fields.size()))
-                throw Error("missing column 'rating' in this row", {name, line_no, end_col});
-            const std::string text = trim(fields[rating_col].text);
+        // An optional number column: NaN when the table has none.
+        auto number = [&](int col, const std::string& what) {
+            if (col < 0) return std::numeric_limits<double>::quiet_NaN();
+            if (col >= static_cast<int>(fields.size()))
+                throw Error("missing column '" + what + "' in this row", {name, line_no, end_col});
+            const std::string text = trim(fields[col].text);
             char* end = nullptr;
-            const double r = std::strtod(text.c_str(), &end);
-            if (text.empty() || *end != '\0' || !std::isfinite(r))
-                throw Error("malformed rating '" + text + "'", {name, line_no, fields[rating_col].column});
-            row.rating = r;
-        }
+            const double v = std::strtod(text.c_str(), &end);
+            if (text.empty() || *end != '\0' || !std::isfinite(v))
+                throw Error("malformed " + what + " '" + text + "'", {name, line_no, fields[col].column});
+            return v;
+        };
+        row.rating = number(rating_col, "rating");
+        row.user_normalized = number(normalized_col, "user_normalized");
         rows.push_back(row);
     }
     return rows;

@@ -1,5 +1,6 @@
 // Palette tables in CSV, in the format of the MTurk and Kuler sets (O'Donovan et al. 2011):
-// a header naming the colour columns c1, c2, ... (up to c12) and optionally `rating`; other
+// a header naming the colour columns c1, c2, ... (up to c12) and optionally `rating` and
+// `user_normalized` (the mean of per-rater z-scores in the MTurk set); other
 // columns (id, name, ...) are ignored. Quoted fields ("a, ""b""") are understood. Empty
 // trailing colour cells give a shorter palette.
 #pragma once
@@ -13,7 +14,8 @@ namespace tessera::palette {
 
 struct PaletteRow {
     Palette palette;
-    double rating = 0;  // NaN when the table has no rating column
+    double rating = 0;           // NaN when the table has no rating column
+    double user_normalized = 0;  // NaN when the table has no user_normalized column
     int line = 0;       // 1-based line in the file
 };
 

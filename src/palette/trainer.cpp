@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 #include "palette/evaluation.hpp"
@@ -26,6 +27,22 @@ HueStatistics hue_for(const std::vector<PaletteRow>& rows, const std::vector<int
     std::vector<Palette> p = extra;
     for (int i : idx) p.push_back(rows[i].palette);
     return estimate_hue_statistics(p);
+}
+
+// What the learners fit for the rows idx: their ratings, or their user_normalized scores
+// mapped to the rating scale by least squares on those rows.
+Eigen::VectorXd targets(const std::vector<PaletteRow>& rows, const std::vector<int>& idx, bool user_normalized) {
+    const int n = static_cast<int>(idx.size());
+    Eigen::VectorXd y(n), u(n);
+    for (int i = 0; i < n; ++i) {
+        y[i] = rows[idx[i]].rating;
+        u[i] = rows[idx[i]].user_normalized;
+    }
+    if (!user_normalized) return y;
+    if (!u.allFinite()) throw Error("training on user_normalized needs that column in every rated table");
+    const Eigen::ArrayXd du = u.array() - u.mean();
+    const double slope = (du * (y.array() - y.mean())).sum() / std::max(1e-12, du.square().sum());
+    return (y.mean() + slope * du).matrix();
 }
 
 // The ensemble of opt.nets nets, merged; no hidden units when opt.nets == 0.
@@ -66,8 +83,8 @@ Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette
     const Eigen::MatrixXd x_all = feature_matrix(rows, all, hue_all);
     const Standardizer scaler_all = Standardizer::fit(x_all);
     const Eigen::MatrixXd z_all = scaler_all.apply(x_all);
-    const Eigen::VectorXd y_all = Eigen::Map<const Eigen::VectorXd>(y.data(), n);
-    const std::vector<double> lambdas = lasso_lambdas(z_all, y_all, 40, 1e-4);
+    const Eigen::VectorXd t_all = targets(rows, all, opt.user_normalized_target);
+    const std::vector<double> lambdas = lasso_lambdas(z_all, t_all, 40, 1e-4);
 
     // Fold assignment: a seeded shuffle of i mod k.
     std::vector<int> fold(n);
@@ -86,8 +103,7 @@ Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette
         const Eigen::MatrixXd xtr = feature_matrix(rows, tr, hue), xte = feature_matrix(rows, te, hue);
         const Standardizer s = Standardizer::fit(xtr);
         const Eigen::MatrixXd ztr = s.apply(xtr), zte = s.apply(xte);
-        Eigen::VectorXd ytr(tr.size());
-        for (size_t i = 0; i < tr.size(); ++i) ytr[i] = y[tr[i]];
+        const Eigen::VectorXd ytr = targets(rows, tr, opt.user_normalized_target);
         const auto path = lasso_path(ztr, ytr, lambdas);
         const Mlp ensemble = train_ensemble(ztr, ytr, opt, k + 1);
         std::lock_guard<std::mutex> lock(mu);
@@ -150,14 +166,14 @@ Model train_model(const std::vector<PaletteRow>& rows, const std::vector<Palette
     m.hue = hue_all;
     m.scaler = scaler_all;
     const std::vector<double> path_to_best(lambdas.begin(), lambdas.begin() + best + 1);
-    m.lasso = lasso_path(z_all, y_all, path_to_best).back();
+    m.lasso = lasso_path(z_all, t_all, path_to_best).back();
     m.lambda = rep.lambda;
     m.blend = rep.blend;
     if (rep.blend < 1) {
-        m.mlp = train_ensemble(z_all, y_all, opt, 0);
+        m.mlp = train_ensemble(z_all, t_all, opt, 0);
         m.ensemble = opt.nets;
     }
-    m.train_mean = y_all.mean();
+    m.train_mean = std::accumulate(y.begin(), y.end(), 0.0) / n;
     m.train_count = n;
     m.data = opt.data_description;
     m.cv = rep.chosen;

@@ -19,6 +19,11 @@ struct TrainOptions {
     int folds = 10;
     int nets = 4;  // MLPs in the ensemble; 0 trains LASSO only
     MlpOptions mlp;
+    // Fit the learners to each palette's user_normalized score mapped to the rating scale
+    // (least squares on the training rows' ratings) instead of its mean rating: the per-rater
+    // z-scores remove raters' offsets and spreads, a noise the mean rating keeps. The
+    // cross-validated figures are still against the mean ratings.
+    bool user_normalized_target = false;
     int blend_steps = 10;  // LASSO weights 0, 1/steps, ..., 1 are tried
     std::uint64_t seed = 1;
     int jobs = 2;

@@ -78,6 +78,24 @@ TEST_CASE("training: cross-validated figures, deterministic model, save/load rou
     }
 }
 
+TEST_CASE("training on user_normalized: an affine copy of the ratings gives the rating model", "[palette][model]") {
+    // The least-squares map back to the rating scale undoes any affine transform exactly, so
+    // the learners see the same targets (up to rounding) and the model rates the same.
+    auto rows = slice(300);
+    for (auto& row : rows) row.user_normalized = (row.rating - 3) * 0.7;
+    TrainOptions opt = tiny_options();
+    TrainReport plain_rep, norm_rep;
+    const Model plain = train_model(rows, {}, opt, [](const std::string&) {}, &plain_rep);
+    opt.user_normalized_target = true;
+    const Model norm = train_model(rows, {}, opt, [](const std::string&) {}, &norm_rep);
+    CHECK(norm_rep.chosen.mse == Approx(plain_rep.chosen.mse).epsilon(1e-4));  // against the ratings
+    CHECK(norm.train_mean == Approx(plain.train_mean));
+    for (const auto& row : rows) REQUIRE(norm.rate(row.palette) == Approx(plain.rate(row.palette)).margin(1e-4));
+
+    rows[7].user_normalized = std::nan("");  // a table without the column
+    CHECK_THROWS_AS(train_model(rows, {}, opt, [](const std::string&) {}), Error);
+}
+
 TEST_CASE("load_model rejects other versions, truncation and garbage with FILE:LINE", "[palette][model]") {
     test::TempDir dir;
     const Model m = train_model(slice(120), {}, tiny_options(), [](const std::string&) {});

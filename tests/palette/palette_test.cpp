@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "palette/palette.hpp"
 #include "palette/palette_csv.hpp"
 #include "support.hpp"
@@ -32,6 +34,20 @@ TEST_CASE("read_palette_csv: quoted names, short rows, positioned errors", "[pal
     CHECK(rows[0].rating == 2.5);
     CHECK(rows[1].palette.size == 1);
     CHECK(rows[1].line == 3);
+    CHECK(std::isnan(rows[0].user_normalized));  // no such column
+
+    const auto normalized = dir.path / "normalized.csv";
+    test::write_file(normalized, "c1,rating,user_normalized\n#000000,3,-0.25\n#FFFFFF,4,x\n");
+    try {
+        read_palette_csv(normalized, true);
+        FAIL("expected an error");
+    } catch (const Error& e) {
+        CHECK(e.pos().line == 3);
+        CHECK(e.pos().column == 11);
+        CHECK(e.formatted().find("user_normalized") != std::string::npos);
+    }
+    test::write_file(normalized, "c1,rating,user_normalized\n#000000,3,-0.25\n");
+    CHECK(read_palette_csv(normalized, true)[0].user_normalized == -0.25);
 
     const auto no_rating = dir.path / "no_rating.csv";
     test::write_file(no_rating, "c1,c2\n#000000,#FFFFFF\n");

@@ -21,6 +21,15 @@ static ClassParams ellipse(double a, double b, double ratio, Orientation o, doub
     return c;
 }
 
+static void check_inside(const std::vector<Sample>& s, const Domain& d) {
+    for (const auto& x : s) {
+        CHECK(x.p.x >= 0);
+        CHECK(x.p.x < d.width);
+        CHECK(x.p.y >= 0);
+        CHECK(x.p.y < d.height);
+    }
+}
+
 static std::vector<int> counts(const std::vector<Sample>& s, std::size_t classes) {
     std::vector<int> n(classes, 0);
     for (const auto& x : s) ++n.at(x.cls);
@@ -50,11 +59,8 @@ TEST_CASE("one class of circles: a dense, overlap-free, toroidal packing", "[sam
     CHECK(coverage > 0.5);
     CHECK(coverage < 0.907);  // hexagonal packing bound
     CHECK(count_overlapping_pairs(s, d) == 0);
+    check_inside(s, d);
     for (const auto& x : s) {
-        CHECK(x.p.x >= 0);
-        CHECK(x.p.x < d.width);
-        CHECK(x.p.y >= 0);
-        CHECK(x.p.y < d.height);
         CHECK(x.a == 1);
         CHECK(x.cls == 0);
     }
@@ -197,12 +203,7 @@ TEST_CASE("a non-toroidal domain keeps centres inside and ignores the wrap", "[s
     Rng rng(6);
     const auto s = sample(d, {circle(1), ellipse(2, 1, 1, Orientation::Random)}, rng);
     CHECK(count_overlapping_pairs(s, d) == 0);
-    for (const auto& x : s) {
-        CHECK(x.p.x >= 0);
-        CHECK(x.p.x < d.width);
-        CHECK(x.p.y >= 0);
-        CHECK(x.p.y < d.height);
-    }
+    check_inside(s, d);
     // Without the wrap, samples at opposite edges may overlap each other's images.
     Domain wrapped = d;
     wrapped.toroidal = true;

@@ -17,6 +17,15 @@ double json_number(const std::string& json, const std::string& key) {
     return std::stod(m[1]);
 }
 
+// The header and the first `rows` palettes of the MTurk training split, written to `file`.
+std::filesystem::path mturk_head(const std::filesystem::path& file, int rows) {
+    const std::string all = test::read_file(kMturk);
+    size_t cut = 0;
+    for (int lines = 0; lines <= rows; ++lines) cut = all.find('\n', cut) + 1;
+    test::write_file(file, all.substr(0, cut));
+    return file;
+}
+
 }  // namespace
 
 TEST_CASE("palette rate: 1 to 12 colours give finite ratings on the 1-5 scale; case does not matter",
@@ -92,11 +101,7 @@ TEST_CASE("palette rate --csv rates every row; --json is one object", "[palette]
 
 TEST_CASE("palette eval with the default model on a slice of the MTurk training split", "[palette][cli]") {
     test::TempDir dir;
-    const std::string all = test::read_file(kMturk);
-    size_t cut = 0;
-    for (int lines = 0; lines < 501; ++lines) cut = all.find('\n', cut) + 1;
-    const auto csv = dir.path / "slice.csv";
-    test::write_file(csv, all.substr(0, cut));
+    const auto csv = mturk_head(dir.path / "slice.csv", 500);
     const auto r = test::tessera("palette eval --json --data '" + csv.string() + "'");
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
@@ -109,11 +114,7 @@ TEST_CASE("palette eval with the default model on a slice of the MTurk training 
 
 TEST_CASE("palette train: a tiny run writes a model that rate and eval read", "[palette][cli]") {
     test::TempDir dir;
-    const std::string all = test::read_file(kMturk);
-    size_t cut = 0;
-    for (int lines = 0; lines < 151; ++lines) cut = all.find('\n', cut) + 1;
-    const auto csv = dir.path / "small.csv";
-    test::write_file(csv, all.substr(0, cut));
+    const auto csv = mturk_head(dir.path / "small.csv", 150);
     const auto model = dir.path / "m";
     const auto t = test::tessera("palette train --data '" + csv.string() + "' --out '" + model.string() +
                                  "' --folds 3 --nets 1 --hidden 4 --epochs 2 --json");

@@ -18,7 +18,7 @@ using namespace tessera::evcs;
 static std::string shared = TESSERA_SOURCE_DIR "/../shared/images/";
 
 static cv::Mat load(const std::string& path, cv::Size size) {
-    cv::Mat f = tessera::job::read_input_image(path, false, {});
+    cv::Mat f = tessera::job::read_input_image(path, {});
     if (size.width > 0) cv::resize(f, f, size, 0, 0, cv::INTER_AREA);
     return f;
 }
@@ -38,10 +38,13 @@ static void run(const char* title, MagicSheetInputs base) {
         for (std::size_t i = 0; i < set.alignment.size(); ++i) {
             const cv::Mat1b stack = stacked(set.sheets[0], set.sheets[i + 1])[0];
             const SheetRows rows = [&](int y0, int y1) { return sheet_tone(stack.rowRange(y0, y1)); };
-            double best = blurred_correlation(rows, stack.cols, stack.rows, base.common);
+            const auto against = [&](const cv::Mat& image) {
+                return blurred_correlation(rows, stack.cols, stack.rows, input_plane(image, kLuma));
+            };
+            double best = against(base.common);
             for (std::size_t j = 0; j < base.covers.size(); ++j) {
-                best = std::max(best, blurred_correlation(rows, stack.cols, stack.rows, base.covers[j]));
-                if (j != i) best = std::max(best, blurred_correlation(rows, stack.cols, stack.rows, base.secrets[j]));
+                best = std::max(best, against(base.covers[j]));
+                if (j != i) best = std::max(best, against(base.secrets[j]));
             }
             std::printf(" %.3f", best);
         }

@@ -14,8 +14,8 @@ using namespace tessera::evcs;
 
 static std::string shared = TESSERA_SOURCE_DIR "/../shared";
 
-static cv::Mat load(const std::string& name, SheetMode mode, cv::Size size) {
-    const cv::Mat m = tessera::job::read_input_image(shared + "/images/" + name, mode == SheetMode::color, {});
+static cv::Mat load(const std::string& name, cv::Size size) {
+    const cv::Mat m = tessera::job::read_input_image(shared + "/images/" + name, {});
     cv::Mat f;
     cv::resize(m, f, size, 0, 0, cv::INTER_AREA);
     return f;
@@ -26,9 +26,9 @@ static void run(const char* title, SheetMode mode, cv::Size size, const char* co
     MagicSheetInputs in;
     in.mode = mode;
     in.halftone = halftone;
-    in.common = load(common, mode, size);
-    in.covers = {load(c1, mode, size), load(c2, mode, size)};
-    in.secrets = {load(s1, mode, size), load(s2, mode, size)};
+    in.common = load(common, size);
+    in.covers = {load(c1, size), load(c2, size)};
+    in.secrets = {load(s1, size), load(s2, size)};
     OptimiseOptions opt;
     opt.threads = threads;
     tessera::Rng rng(1);

@@ -22,44 +22,30 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// One plane of every input image: its tone and its dots.
-struct Plane {
-    cv::Mat1f tone;
-    cv::Mat1b bits;
-};
+cv::Mat1b thresholded(const cv::Mat1f& tone) { return cv::Mat1b(tone >= 0.5f) / 255; }
 
-Plane make_plane(const cv::Mat1f& tone, const MagicSheetInputs& in, Rng rng) {
-    Plane p{tone, {}};
-    if (in.mode == SheetMode::binary) {
-        p.bits = tone >= 0.5f;
-        p.bits /= 255;
-        p.tone = sheet_tone(p.bits);
-    } else if (in.halftone == Halftone::zhou_fang) {
-        p.bits = halftone_zhou_fang(tone, rng);
-    } else {
-        p.bits = halftone_ostromoukhov(tone);
-    }
-    return p;
+// The dots of a plane: halftoned, or thresholded (binary).
+cv::Mat1b plane_bits(const cv::Mat1f& tone, const MagicSheetInputs& in, Rng rng) {
+    if (in.mode == SheetMode::binary) return thresholded(tone);
+    if (in.halftone == Halftone::zhou_fang) return halftone_zhou_fang(tone, rng);
+    return halftone_ostromoukhov(tone);
 }
 
 // A secret's dots on squares of `cell` blocks (arrangement.hpp): its plane halftoned (or
 // thresholded) at 1 / cell of the input resolution, each dot repeated over its square.
 cv::Mat1b secret_bits(const cv::Mat1f& tone, int cell, const MagicSheetInputs& in, Rng rng) {
-    if (cell == 1) return make_plane(tone, in, rng).bits;
+    if (cell == 1) return plane_bits(tone, in, rng);
     cv::Mat1f coarse;
     cv::resize(tone, coarse, {(tone.cols + cell - 1) / cell, (tone.rows + cell - 1) / cell}, 0, 0, cv::INTER_AREA);
     cv::Mat1b bits;
-    cv::resize(make_plane(coarse, in, rng).bits, bits, {}, cell, cell, cv::INTER_NEAREST);
+    cv::resize(plane_bits(coarse, in, rng), bits, {}, cell, cell, cv::INTER_NEAREST);
     return bits(cv::Rect(0, 0, tone.cols, tone.rows)).clone();
 }
 
 // Plane ch of an image (R, G, B: the light the C, M, Y inks take away), one at a time: every
 // plane of every input at once would be 4 bytes a pixel each.
 cv::Mat1f plane_of(const cv::Mat& image, SheetMode mode, std::size_t ch) {
-    if (mode != SheetMode::color) return image;
-    cv::Mat1f plane;
-    cv::extractChannel(image, plane, static_cast<int>(ch));
-    return plane;
+    return input_plane(image, mode == SheetMode::color ? static_cast<int>(ch) : kLuma);
 }
 
 std::vector<cv::Mat1f> planes_of(const cv::Mat& image, SheetMode mode) {
@@ -72,6 +58,20 @@ std::vector<cv::Mat1f> planes_of(const cv::Mat& image, SheetMode mode) {
 cv::Mat1f luma(const std::vector<cv::Mat1f>& rgb) {
     if (rgb.size() == 1) return rgb[0];
     return 0.299f * rgb[0] + 0.587f * rgb[1] + 0.114f * rgb[2];
+}
+
+// The tones sheet k (common first) is made to look like in channel ch: its cover's plane
+// (binary: its thresholded dots'). These and the lumas below are remade from the inputs where
+// they are needed, not kept: each is 4 bytes an input pixel.
+cv::Mat1f cover_tone(const MagicSheetInputs& in, std::size_t k, std::size_t ch) {
+    const cv::Mat1f plane = plane_of(k == 0 ? in.common : in.covers[k - 1], in.mode, ch);
+    return in.mode == SheetMode::binary ? sheet_tone(thresholded(plane)) : plane;
+}
+
+cv::Mat1f cover_luma(const MagicSheetInputs& in, std::size_t k) {
+    std::vector<cv::Mat1f> planes;
+    for (std::size_t ch = 0; ch < (in.mode == SheetMode::color ? 3u : 1u); ++ch) planes.push_back(cover_tone(in, k, ch));
+    return luma(planes);
 }
 
 // The sheet's tones (luma of its planes) band by band: the whole sheet as floats would be
@@ -87,11 +87,14 @@ SheetRows sheet_luma(const SheetPlanes& sheet) {
 void check_inputs(const MagicSheetInputs& in) {
     if (in.covers.empty() || in.covers.size() != in.secrets.size())
         throw std::invalid_argument("a magic sheet needs at least one share and one secret per share");
-    const int type = in.mode == SheetMode::color ? CV_32FC3 : CV_32FC1;
+    const auto fits = [&](const cv::Mat& m) {
+        return m.size() == in.common.size() && m.depth() == CV_8U &&
+               (m.channels() == 1 || m.channels() == 3 || m.channels() == 4);
+    };
+    bool all = fits(in.common);
     for (const auto* set : {&in.covers, &in.secrets})
-        for (const cv::Mat& m : *set)
-            if (m.size() != in.common.size() || m.type() != type || in.common.type() != type)
-                throw std::invalid_argument("magic sheet images must all have one size and type");
+        for (const cv::Mat& m : *set) all = all && fits(m);
+    if (!all) throw std::invalid_argument("magic sheet images must all have one size and be 8-bit grey, RGB or RGBA");
 }
 
 std::vector<SheetPlanes> expand(const std::vector<BlockShares>& channels) {
@@ -103,11 +106,10 @@ std::vector<SheetPlanes> expand(const std::vector<BlockShares>& channels) {
     return sheets;
 }
 
-std::vector<SheetFigures> figures(const std::vector<SheetPlanes>& sheets, const std::vector<cv::Mat1f>& cover_luma,
-                                  int threads) {
+std::vector<SheetFigures> figures(const std::vector<SheetPlanes>& sheets, const MagicSheetInputs& in, int threads) {
     std::vector<SheetFigures> out(sheets.size());
     parallel_for(static_cast<int>(sheets.size()), threads, [&](int k) {
-        const Quality q = sheet_quality(sheet_luma(sheets[k]), sheets[k][0].cols, sheets[k][0].rows, cover_luma[k]);
+        const Quality q = sheet_quality(sheet_luma(sheets[k]), sheets[k][0].cols, sheets[k][0].rows, cover_luma(in, k));
         out[k] = {q.mssim, q.psnr_db};
     });
     return out;
@@ -135,63 +137,47 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
         throw std::invalid_argument(std::string("the ") + name_of(kArrangementNames, in.arrangement) +
                                     " arrangement cannot be optimised");
     const std::size_t n = in.covers.size();
-    std::vector<const cv::Mat*> sheet_covers = {&in.common};
-    for (const cv::Mat& c : in.covers) sheet_covers.push_back(&c);
 
     const Clock::time_point t0 = Clock::now();
-    // Only the secrets' luma is needed beyond their dots.
-    std::vector<cv::Mat1f> secret_luma;
-    for (const cv::Mat& s : in.secrets) secret_luma.push_back(luma(planes_of(s, in.mode)));
-    // Per channel: tones and dots of every sheet's cover (common first) and of the secrets.
-    std::vector<std::vector<cv::Mat1f>> channel_tones;
+    // Per channel: dots of every sheet's cover (common first) and of the secrets.
     std::vector<BinaryInputs> bits;
     const std::size_t channels = in.mode == SheetMode::color ? 3 : 1;
     std::vector<BlockShares> encoded;
     for (std::size_t ch = 0; ch < channels; ++ch) {
         BinaryInputs b;
-        std::vector<cv::Mat1f> tones;
         // Each image plane halftones with its own stream (only Zhou-Fang draws from it).
         auto plane_rng = [&](std::size_t image) { return rng.derive(1000 + 16 * image + ch); };
-        for (std::size_t k = 0; k <= n; ++k) {
-            const Plane p = make_plane(plane_of(*sheet_covers[k], in.mode, ch), in, plane_rng(k));
-            (k == 0 ? b.common : b.covers.emplace_back()) = p.bits;
-            tones.push_back(p.tone);
-        }
+        for (std::size_t k = 0; k <= n; ++k)
+            (k == 0 ? b.common : b.covers.emplace_back()) =
+                plane_bits(plane_of(k == 0 ? in.common : in.covers[k - 1], in.mode, ch), in, plane_rng(k));
         for (std::size_t i = 0; i < n; ++i)
             b.secrets.push_back(
                 secret_bits(plane_of(in.secrets[i], in.mode, ch), arrangement.secret_cell, in, plane_rng(n + 1 + i)));
         Rng channel_rng = rng.derive(ch);
         encoded.push_back(arrangement.encode(b, channel_rng));
         bits.push_back(std::move(b));
-        channel_tones.push_back(std::move(tones));
     }
     MagicSheetSet set;
     set.report.encode_seconds = seconds_since(t0);
 
-    std::vector<cv::Mat1f> cover_luma;
-    for (std::size_t k = 0; k <= n; ++k) {
-        std::vector<cv::Mat1f> planes;
-        for (std::size_t ch = 0; ch < channels; ++ch) planes.push_back(channel_tones[ch][k]);
-        cover_luma.push_back(luma(planes));
-    }
-    // The cover tones, dots and blocks are for optimising only: gone before the sheets are
-    // made and the figures' bands.
-    if (!optimise) channel_tones.clear();
-    set.sheets = expand(encoded);
     set.report.leakage_unoptimised = leakage(bits, encoded);
-    if (!optimise) {
-        bits.clear();
-        encoded.clear();
-    }
-    set.report.unoptimised = figures(set.sheets, cover_luma, options.threads);
+    // The dots are for optimising only, the blocks too once the sheets are made (here and
+    // below: each is a byte an input pixel and plane).
+    if (!optimise) bits.clear();
+    set.sheets = expand(encoded);
+    if (!optimise) encoded.clear();
+    set.report.unoptimised = figures(set.sheets, in, options.threads);
 
     if (optimise) {
+        set.sheets.clear();  // remade from the optimised blocks
         const Clock::time_point t1 = Clock::now();
         for (std::size_t ch = 0; ch < channels; ++ch) {
+            std::vector<cv::Mat1f> tones;  // one channel's at a time
+            for (std::size_t k = 0; k <= n; ++k) tones.push_back(cover_tone(in, k, ch));
             const BlockShares start = deep_copy(encoded[ch]);
             OptimiseOptions o = options;
             for (int attempt = 0;; ++attempt) {
-                optimise_shares(bits[ch], channel_tones[ch], encoded[ch], o, rng.derive(100 + ch));
+                optimise_shares(bits[ch], tones, encoded[ch], o, rng.derive(100 + ch));
                 if (leakage_bits(bits[ch], encoded[ch]) <= options.max_leakage) break;
                 encoded[ch] = deep_copy(start);
                 if (attempt == 2) {
@@ -203,16 +189,17 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
             }
         }
         set.report.optimise_seconds = seconds_since(t1);
-        set.sheets = expand(encoded);
-        set.report.optimised = figures(set.sheets, cover_luma, options.threads);
         set.report.leakage_optimised = leakage(bits, encoded);
+        bits.clear();
+        set.sheets = expand(encoded);
+        encoded.clear();
+        set.report.optimised = figures(set.sheets, in, options.threads);
     }
 
-    // The cover tones and dots were for encoding and optimising.
-    channel_tones.clear();
-    bits.clear();
     // Stacks are made a band at a time (stacked()): all of them would be a sheet each.
-    for (std::size_t i = 0; i < n; ++i) {
+    set.report.stack_secret_correlation.resize(n);
+    std::vector<std::unique_ptr<StackAlignment>> alignment(n);
+    parallel_for(static_cast<int>(n), options.threads, [&](int i) {
         const SheetPlanes& key = set.sheets[0];
         const SheetPlanes& picture = set.sheets[i + 1];
         const SheetRows rows = [&](int y0, int y1) {
@@ -221,15 +208,28 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
                 tones.push_back(sheet_tone(stack_sheets(key[ch].rowRange(y0, y1), picture[ch].rowRange(y0, y1))));
             return luma(tones);
         };
-        set.report.stack_secret_correlation.push_back(
-            blurred_correlation(rows, key[0].cols, key[0].rows, secret_luma[i]));
-    }
-    std::vector<std::unique_ptr<StackAlignment>> alignment(n);
-    parallel_for(static_cast<int>(n), options.threads, [&](int i) {
-        alignment[i] = std::make_unique<StackAlignment>(set.sheets[0], set.sheets[i + 1], secret_luma[i]);
+        const cv::Mat1f secret = luma(planes_of(in.secrets[i], in.mode));
+        set.report.stack_secret_correlation[i] = blurred_correlation(rows, key[0].cols, key[0].rows, secret);
+        alignment[i] = std::make_unique<StackAlignment>(key, picture, secret);
     });
     for (auto& a : alignment) set.alignment.push_back(std::move(*a));
     return set;
+}
+
+cv::Mat1f input_plane(const cv::Mat& image, int channel) {
+    const int n = image.channels();
+    cv::Mat1f out(image.size());
+    for (int y = 0; y < image.rows; ++y) {
+        const std::uint8_t* p = image.ptr<std::uint8_t>(y);
+        for (int x = 0; x < image.cols; ++x, p += n) {
+            // Grey is R = G = B; without alpha a = 1, which leaves the colour exactly as it is.
+            const float a = n == 4 ? p[3] / 255.f : 1.f;
+            float rgb[3];
+            for (int c = 0; c < 3; ++c) rgb[c] = (p[n == 1 ? 0 : c] / 255.f) * a + (1 - a);  // over white
+            out(y, x) = channel == kLuma ? 0.299f * rgb[0] + 0.587f * rgb[1] + 0.114f * rgb[2] : rgb[channel];
+        }
+    }
+    return out;
 }
 
 SheetPlanes stacked(const SheetPlanes& key, const SheetPlanes& picture) {

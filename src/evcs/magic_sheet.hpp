@@ -25,7 +25,9 @@ enum class Halftone { ostromoukhov, zhou_fang };
 inline constexpr Name<Halftone> kHalftoneNames[] = {{Halftone::ostromoukhov, "ostromoukhov"},
                                                     {Halftone::zhou_fang, "zhou-fang"}};
 
-// Images in [0, 1], CV_32FC1 (binary, gray) or CV_32FC3 RGB (color), all of one size.
+// Images of one size, 8 bits a channel: grey (CV_8UC1), RGB (CV_8UC3) or RGBA (CV_8UC4, straight
+// alpha), each with its own number of channels. They are read a plane at a time (input_plane()):
+// all of them as floats would be 4 bytes a pixel and plane (240 MiB for a 2048 x 2048 colour set).
 struct MagicSheetInputs {
     SheetMode mode = SheetMode::gray;
     Halftone halftone = Halftone::ostromoukhov;
@@ -34,6 +36,11 @@ struct MagicSheetInputs {
     std::vector<cv::Mat> covers;
     std::vector<cv::Mat> secrets;
 };
+
+// A plane of an input image as tones in [0, 1]: R, G or B (channel 0, 1, 2) composited over
+// white, or kLuma, their luma (OpenCV's RGB -> grey weights), which binary and grey sets use.
+inline constexpr int kLuma = -1;
+cv::Mat1f input_plane(const cv::Mat& image, int channel);
 
 struct SheetFigures {
     double mssim = 0, psnr_db = 0;

@@ -163,7 +163,6 @@ MagicSheetJob parse_magic_sheet(TableReader& t, const std::string& name) {
     MagicSheetJob job;
     job.name = name;
     job.inputs.mode = t.choice("mode", evcs::kSheetModeNames).value_or(evcs::SheetMode::gray);
-    const bool color = job.inputs.mode == evcs::SheetMode::color;
     job.inputs.halftone = t.choice("halftone", evcs::kHalftoneNames).value_or(evcs::Halftone::ostromoukhov);
     t.require(job.inputs.mode != evcs::SheetMode::binary || !t.has("halftone"), "halftone",
               "does not apply to mode = 'binary' (binary images are not halftoned)");
@@ -207,10 +206,10 @@ MagicSheetJob parse_magic_sheet(TableReader& t, const std::string& name) {
     }
 
     // Every image must have the common image's size: no silent resizing.
-    job.inputs.common = read_input_image(*common, color, t.pos("common"));
+    job.inputs.common = read_input_image(*common, t.pos("common"));
     auto load = [&](const std::vector<fs::path>& files, const std::string& key, std::vector<cv::Mat>& out) {
         for (std::size_t i = 0; i < files.size(); ++i) {
-            out.push_back(read_input_image(files[i], color, t.pos(key)));
+            out.push_back(read_input_image(files[i], t.pos(key)));
             const cv::Size s = out.back().size(), c = job.inputs.common.size();
             t.require(s == c, key,
                       "item " + std::to_string(i + 1) + " (" + files[i].filename().string() + ") is " +

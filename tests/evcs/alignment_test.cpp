@@ -37,12 +37,7 @@ double dot_correlation(const SheetPlanes& key, const SheetPlanes& picture, const
     return cv::Mat1f(cells - ma[0]).dot(cv::Mat1f(secret - mb[0])) / (cells.total() * sa[0] * sb[0]);
 }
 
-cv::Mat1f secret_luma(const cv::Mat& secret) {
-    if (secret.channels() == 1) return secret;
-    cv::Mat1f g;
-    cv::cvtColor(secret, g, cv::COLOR_RGB2GRAY);
-    return g;
-}
+cv::Mat1f secret_luma(const cv::Mat& secret) { return input_plane(secret, kLuma); }
 
 }  // namespace
 

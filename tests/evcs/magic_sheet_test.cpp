@@ -1,7 +1,6 @@
 #include "evcs/magic_sheet.hpp"
 
 #include <catch2/catch.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "evcs/quality.hpp"
 #include "test_images.hpp"
@@ -10,12 +9,7 @@ using namespace tessera::evcs;
 
 namespace {
 
-cv::Mat1f luma_of(const cv::Mat& image) {
-    if (image.channels() == 1) return image;
-    cv::Mat1f g;
-    cv::cvtColor(image, g, cv::COLOR_RGB2GRAY);
-    return g;
-}
+cv::Mat1f luma_of(const cv::Mat& image) { return input_plane(image, kLuma); }
 
 cv::Mat1f stack_luma(const SheetPlanes& planes) {
     cv::Mat1f sum(planes[0].size(), 0.f);

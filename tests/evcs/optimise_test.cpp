@@ -20,10 +20,10 @@ struct GreySet {
 GreySet grey_set(cv::Size size) {
     const MagicSheetInputs in = test::small_set(SheetMode::gray, size);
     GreySet g;
-    g.covers = {in.common, in.covers[0], in.covers[1]};
-    g.bits.common = halftone_ostromoukhov(in.common);
-    for (const cv::Mat& c : in.covers) g.bits.covers.push_back(halftone_ostromoukhov(c));
-    for (const cv::Mat& s : in.secrets) g.bits.secrets.push_back(halftone_ostromoukhov(s));
+    g.covers = {input_plane(in.common, kLuma), input_plane(in.covers[0], kLuma), input_plane(in.covers[1], kLuma)};
+    g.bits.common = halftone_ostromoukhov(g.covers[0]);
+    for (std::size_t i = 1; i < 3; ++i) g.bits.covers.push_back(halftone_ostromoukhov(g.covers[i]));
+    for (const cv::Mat& s : in.secrets) g.bits.secrets.push_back(halftone_ostromoukhov(input_plane(s, kLuma)));
     return g;
 }
 

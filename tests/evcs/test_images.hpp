@@ -1,4 +1,4 @@
-// Small versions of the shared test images, so that the EVCS tests stay fast.
+// Small versions of the shared test images (8-bit grey or RGB), so that the EVCS tests stay fast.
 #pragma once
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -15,9 +15,7 @@ inline cv::Mat small_image(const std::string& name, tessera::evcs::SheetMode mod
     if (m.empty()) throw std::runtime_error("cannot read " + name);
     if (color) cv::cvtColor(m, m, cv::COLOR_BGR2RGB);
     cv::resize(m, m, size, 0, 0, cv::INTER_AREA);
-    cv::Mat f;
-    m.convertTo(f, color ? CV_32FC3 : CV_32FC1, 1.0 / 255);
-    return f;
+    return m;
 }
 
 inline tessera::evcs::MagicSheetInputs small_set(tessera::evcs::SheetMode mode, cv::Size size) {

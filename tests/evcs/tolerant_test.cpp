@@ -104,9 +104,7 @@ TEST_CASE("tolerant: encoding is reproducible from the seed and varies with it",
 TEST_CASE("tolerant: a wider alignment tolerance than the plain arrangement, still recognisable", "[evcs][tolerant]") {
     // The example job's images (96 x 96 grey; the secrets are words).
     auto image = [](const char* name) {
-        cv::Mat f;
-        cv::imread(std::string(TESSERA_SOURCE_DIR "/examples/images/") + name, cv::IMREAD_GRAYSCALE).convertTo(f, CV_32F, 1.0 / 255);
-        return f;
+        return cv::imread(std::string(TESSERA_SOURCE_DIR "/examples/images/") + name, cv::IMREAD_GRAYSCALE);
     };
     MagicSheetInputs in;
     in.common = image("sun.png");

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <regex>
 
+#include "evcs/magic_sheet.hpp"
 #include "evcs/quality.hpp"
 #include "job/image_input.hpp"
 #include "print/output_profile.hpp"
@@ -304,7 +305,8 @@ TEST_CASE("examples/magic-sheet.toml: every sheet's preview has MSSIM >= 0.50 ag
         // The preview is the printed sheet, one pixel per subpixel (the PDF tests show it bit for bit).
         cv::Mat1f sheet;
         cv::imread((dir.path / preview).string(), cv::IMREAD_GRAYSCALE).convertTo(sheet, CV_32F, 1.0 / 255);
-        const cv::Mat1f tone = tessera::job::read_input_image(example / "images" / cover, false, {});
+        const cv::Mat1f tone =
+            tessera::evcs::input_plane(tessera::job::read_input_image(example / "images" / cover, {}), tessera::evcs::kLuma);
         CHECK(tessera::evcs::sheet_quality(sheet, tone).mssim >= 0.50);
     }
 }

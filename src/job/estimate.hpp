@@ -16,8 +16,10 @@ struct Estimate {
     double output = 0;   // bytes of the files written
 };
 
-// The process, its libraries and loaded inputs before a section adds its own (measured: 30 MB).
-constexpr double kBaseMemory = 32.0 * (1 << 20);
+// The process, its libraries and loaded inputs before a section adds its own (measured
+// 2026-12-22 with /usr/bin/time: 34-37 MiB for a 50 mm tile, layout only or drawn; 34 MiB for a
+// 256 x 256 grey Magic Sheet set).
+constexpr double kBaseMemory = 40.0 * (1 << 20);
 
 // "512 B", "3.4 MiB", "1.2 GiB".
 std::string human_bytes(double bytes);

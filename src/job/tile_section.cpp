@@ -15,6 +15,7 @@
 #include "job/pdf_page.hpp"
 #include "job/profile_key.hpp"
 #include "print/sheet.hpp"
+#include "print/tile.hpp"
 #include "print/flow_png.hpp"
 #include "sampler/samples_csv.hpp"
 
@@ -287,12 +288,22 @@ void run_tile(const TileJob& tile, const Context& context) {
 }
 
 Estimate estimate_tile(const TileJob& tile) {
-    // Measured with /usr/bin/time on a 200 x 200 mm tile of 1,268 5 KB elements and a 2 x 2 m
-    // layout of 127,749 samples: per sample, the sampler's state and the samples CSV; per drawn
-    // element and byte of its SVG, what Cairo's vector surfaces hold until the file is finished
-    // (PDF 3.5, SVG 8: they record the whole page), what they write (PDF 0.45 compressed, SVG
-    // 2.4) and the time a draw takes (PDF 0.7 us, SVG 0.45 us, raster 0.11 us).
-    constexpr double kSampleBytes = 300, kSampleSeconds = 25e-6;
+    // Times and outputs measured with /usr/bin/time on a 200 x 200 mm tile of 1,268 5 KB
+    // elements and a 2 x 2 m layout of 127,749 samples: per element and byte of its SVG, what
+    // Cairo's vector surfaces write (PDF 0.45 compressed, SVG 2.4) and the time a draw takes
+    // (PDF 0.7 us, SVG 0.45 us, raster 0.11 us).
+    // Memory measured by bench/estimate_bench.cpp (`build/bench_estimate_bench tile`, 2026-12-22,
+    // the project's 2-core machine at load 8; peak resident set of `tessera run` against the
+    // estimate), garden elements at spacing 1: the sampler places 0.42 of the packing bound
+    // (33 k to 534 k samples, so kPlacedFraction 0.5), and a placed sample costs 297 bytes
+    // through a layout-only run (the sampler's 37, the samples with their proxies, the CSV text:
+    // 75 -> 189 MiB from 133 k to 534 k samples). Per placed element drawn and byte of its SVG,
+    // Cairo's PDF surface holds 1.5 until the file is finished (2.5 here), its SVG surface 8
+    // (not re-measured: both record the whole page); a raster holds 1.5 times its 4 bytes a
+    // pixel (the surface and its PNG), and so does the 3 x 3 preview (print/tile.hpp). The
+    // estimate is then 1.1 to 1.45 times the peak over the bench's tiles.
+    constexpr double kPlacedFraction = 0.5, kSampleBytes = 300, kSampleSeconds = 25e-6;
+    constexpr double kPdfHeld = 2.5, kSvgHeld = 8, kRasterHeld = 4 * 1.5;
     constexpr double kPixelSeconds = 20e-9, kRasterBytesPerPixel = 1.5;
     constexpr double kBandBytes = 96.0 * (1 << 20);  // a band and its chunk (print/tile_raster.hpp)
     const double w = tile.spec.width_mm, h = tile.spec.height_mm;
@@ -308,26 +319,28 @@ Estimate estimate_tile(const TileJob& tile) {
     // Elements crossing the border are drawn again at their images (up to four times).
     const double drawn = n * std::min(4.0, 1 + 4 * size * (w + h) / (w * h));
     const double pixels = (w / 25.4 * tile.spec.dpi) * (h / 25.4 * tile.spec.dpi);
+    const double placed = kPlacedFraction * n;
     Estimate e;
     e.seconds = n * kSampleSeconds;
-    double drawing = 0;  // the largest format's own memory (formats are written one after another)
+    // The largest format's own memory (formats, then the preview, are written one after another).
+    double drawing = tile.formats.empty() ? 0 : print::kPreviewPixels * print::kPreviewPixels * kRasterHeld;
     for (const print::TileFormat f : tile.formats) {
         using print::TileFormat;
         const bool vector = f == TileFormat::Pdf || f == TileFormat::Svg;
         const double drawn_bytes = drawn * element_bytes;
         if (vector) {
-            drawing = std::max(drawing, drawn_bytes * (f == TileFormat::Pdf ? 3.5 : 8));
+            drawing = std::max(drawing, kPlacedFraction * drawn_bytes * (f == TileFormat::Pdf ? kPdfHeld : kSvgHeld));
             e.output += drawn_bytes * (f == TileFormat::Pdf ? 0.45 : 2.4);
             e.seconds += drawn_bytes * (f == TileFormat::Pdf ? 0.7e-6 : 0.45e-6);
         } else {
-            drawing = std::max(drawing, std::min(pixels * 4, kBandBytes));
+            drawing = std::max(drawing, std::min(pixels * kRasterHeld, kBandBytes));
             e.output += pixels * (f == TileFormat::Tiff ? 4 : kRasterBytesPerPixel);
             e.seconds += drawn_bytes * 0.11e-6 + pixels * kPixelSeconds;
         }
     }
     if (!tile.formats.empty()) e.seconds += 9 * drawn * element_bytes * 0.11e-6;  // the 3 x 3 preview
     if (tile.print.sheet) drawing += pixels * 4 * 2;  // the tile's raster, whole, stepped over the sheet
-    e.memory = kBaseMemory + n * kSampleBytes + drawing;
+    e.memory = kBaseMemory + placed * kSampleBytes + drawing;
     if (tile.export_samples) e.output += n * 80;
     return e;
 }

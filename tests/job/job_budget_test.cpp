@@ -43,7 +43,7 @@ TEST_CASE("estimates grow with what a section asks for", "[job][budget]") {
     const auto e = estimates(r.out);
     REQUIRE(e.size() == 3);
     // Four times the area: four times the samples and the SVG Cairo records, over the process's own.
-    const double base = 32 << 20;
+    const double base = 40 << 20;  // kBaseMemory (estimate.hpp)
     CHECK((e[1] - base) / (e[0] - base) > 3.5);
     CHECK((e[1] - base) / (e[0] - base) < 4.5);
     CHECK(e[2] < e[1]);  // a raster is drawn in bands, an SVG page is held whole

@@ -91,7 +91,7 @@ void magic(const std::string& tessera, const fs::path& shared, const fs::path& d
         bool optimize;
     };
     const Case cases[] = {{"gray", 256, false},  {"gray", 1024, false}, {"gray", 2048, false}, {"color", 256, false},
-                          {"color", 1024, false}, {"color", 2048, false}, {"gray", 128, true},  {"gray", 256, true},
+                          {"color", 512, false}, {"color", 1024, false}, {"color", 2048, false}, {"gray", 128, true},  {"gray", 256, true},
                           {"color", 128, true},  {"color", 256, true}};
     for (const Case& c : cases) {
         const bool color = std::string(c.mode) == "color";

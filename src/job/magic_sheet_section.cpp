@@ -285,23 +285,34 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
 }
 
 Estimate estimate_magic_sheet(const MagicSheetJob& job) {
-    // Measured on examples/magic-sheet.toml (96 x 96, two shares, optimised: 6 s, 56 MB) and
-    // magic-campaign.toml (ten shares at 1200 dpi: 29 s, 156 MB): the sheets and stacks (a byte
-    // per subpixel and plane) with the optimiser's float fields (about 64 bytes per subpixel of
-    // each sheet), about 40 us per optimised subpixel; a share PDF is built uncompressed (4 bits
-    // per device pixel, twice over) by each core at once, about 20 ns per device pixel, and held
-    // compressed until the set is written (k x k blocks of dots: 16 times smaller at least).
+    // Memory measured by bench/estimate_bench.cpp (`build/bench_estimate_bench magic`,
+    // 2026-12-22, the project's 2-core machine at load 8; peak resident set of `tessera run`,
+    // two shares, dots_per_subpixel = 1): unoptimised grey sets of 256^2 to 2048^2 pixels peak at
+    // 34 + 17 bytes a subpixel (MiB: 34, 96, 300), colour ones at 28 + 27 (37, 136, 460): the
+    // sheets (a byte a subpixel and plane), the 8-bit inputs, and the previews and files being
+    // encoded, two at once (about 6 bytes a subpixel each, 4 more for the files held and the
+    // figures' bands). Optimised (128^2 and 256^2 grey and colour, and 2290 MiB for 2048^2 grey),
+    // the optimiser's fields take about 50 bytes a subpixel of each sheet, one plane at a time,
+    // instead. The estimate is 1.1 to 1.4 times those peaks. Times: about 40 us per optimised
+    // subpixel; a share PDF is built uncompressed (4 bits per device pixel, twice over) by each
+    // core at once, about 20 ns per device pixel, and held compressed until the set is written
+    // (k x k blocks of dots: 16 times smaller at least).
+    constexpr double kEncodingBytes = 6, kHeldBytes = 4, kOptimiserBytes = 50;
     const double subpixels = 4.0 * job.inputs.common.cols * job.inputs.common.rows;
     const double sheets = 1.0 + static_cast<double>(job.inputs.covers.size());
     const double planes = job.inputs.mode == evcs::SheetMode::color ? 3 : 1;
+    double inputs = static_cast<double>(job.inputs.common.total() * job.inputs.common.elemSize());
+    for (const auto* set : {&job.inputs.covers, &job.inputs.secrets})
+        for (const cv::Mat& m : *set) inputs += static_cast<double>(m.total() * m.elemSize());
     // Unless given, dots_per_subpixel is chosen after encoding (design()): at most the most that fit.
     int k = job.layout.dots_per_subpixel;
     if (!job.dots_per_subpixel_given)
         while (k < kMaxDotsPerSubpixel && fits(job.profile, job.inputs.common.size(), k + 1)) ++k;
     const double pdf_bytes = subpixels * k * k * 0.5;
     const double building = std::min(sheets, std::max(1.0, double(std::thread::hardware_concurrency())));
+    const double working = std::max(kHeldBytes + building * kEncodingBytes, job.optimize ? sheets * kOptimiserBytes : 0);
     Estimate e;
-    e.memory = kBaseMemory + (2 * sheets - 1) * subpixels * planes + sheets * subpixels * 64 + building * pdf_bytes * 2 +
+    e.memory = kBaseMemory + inputs + subpixels * (sheets * planes + working) + building * pdf_bytes * 2 +
                sheets * pdf_bytes / 16;
     e.seconds = (job.optimize ? sheets * subpixels * 40e-6 : sheets * subpixels * 1e-6) + sheets * pdf_bytes * 2 * 20e-9;
     e.output = sheets * pdf_bytes / 16 + (2 * sheets - 1) * subpixels * 3;

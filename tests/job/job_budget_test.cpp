@@ -1,8 +1,11 @@
 // The memory budget (--max-memory): every section's need is estimated before any work, a section
 // over the budget is refused with one message saying how much it would need (exit 2, nothing
 // written); sections running at once share the budget; PDF pages stay within 14,400 pt.
-#include <catch2/catch.hpp>
+#include <sys/resource.h>
 
+#include <catch2/catch.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <regex>
 
 #include "support.hpp"
@@ -199,4 +202,37 @@ TEST_CASE("a decompression-bomb PNG input is refused before it is decoded", "[jo
     CHECK(r.err.rfind(j.string() + ":12:", 0) == 0);
     CHECK(r.err.find("declares 16000x16000 pixels, more than 100 megapixels") != std::string::npos);
     CHECK(!fs::exists(dir.path / "out"));
+}
+
+TEST_CASE("a Magic Sheet set's memory estimate bounds its measured peak", "[job][budget]") {
+    // A 1024 x 1024 grey set (two shares, unoptimised): estimated 1.4 times its peak (95 MiB)
+    // on the machine that calibrated it (bench/estimate_bench.cpp prints more sizes).
+    test::TempDir dir;
+    for (const char* n : {"camera", "moon", "astronaut", "text", "horse"}) {
+        cv::Mat m = cv::imread((test::shared_dir() / "images" / (std::string(n) + ".png")).string(), cv::IMREAD_GRAYSCALE);
+        cv::resize(m, m, {1024, 1024}, 0, 0, cv::INTER_CUBIC);
+        REQUIRE(cv::imwrite((dir.path / (std::string(n) + ".png")).string(), m));
+    }
+    test::write_file(dir.path / "j.toml",
+                     job("[[magic_sheet]]\nname = \"m\"\ncommon = \"camera.png\"\nshares = [\"moon.png\", "
+                         "\"astronaut.png\"]\nsecrets = [\"text.png\", \"horse.png\"]\nmode = \"gray\"\n"
+                         "optimize = false\ndots_per_subpixel = 1\n"));
+    const auto dry = test::tessera("run " + q(dir.path / "j.toml") + " --dry-run --json");
+    REQUIRE(dry.exit_code == 0);
+    const auto e = estimates(dry.out);
+    REQUIRE(e.size() == 1);
+    const auto r = test::tessera("run " + q(dir.path / "j.toml") + " -q");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    // The largest child's peak (tessera replaces itself by tessera-render; the shell waits for
+    // it). A child forked from this process starts with this process's pages counted, so the
+    // figure is the run's only when it is above this process's own peak.
+    struct rusage self {}, children {};
+    getrusage(RUSAGE_SELF, &self);
+    getrusage(RUSAGE_CHILDREN, &children);
+    const double peak = children.ru_maxrss * 1024.0;  // kilobytes on Linux
+    INFO("estimate " << e[0] / (1 << 20) << " MiB, peak " << peak / (1 << 20) << " MiB, this process "
+                     << self.ru_maxrss / 1024.0 << " MiB");
+    REQUIRE(children.ru_maxrss > self.ru_maxrss);
+    CHECK(e[0] >= peak);
 }

@@ -1,4 +1,4 @@
-// Alignment tolerance on the example job's images (examples/images, 96x96 grey) and on the
+// Alignment tolerance on the example job's images (examples/images, 88x88 grey) and on the
 // shared test images, for the plain arrangement (optimised and not) and the tolerant one
 // (arrangement.hpp): the tolerance in dots at several dots per subpixel, the aligned
 // correlations, the covers' MSSIM and how far each stack stands above the other secrets and
@@ -47,9 +47,9 @@ static void run(const char* title, MagicSheetInputs base) {
         }
         std::printf("\n");
         for (std::size_t i = 0; i < set.alignment.size(); ++i) {
-            std::printf("  stack %zu: cell correlation aligned %.3f; tolerance (dots) at k =", i + 1,
+            std::printf("  stack %zu: dot correlation aligned %.3f; tolerance (dots) at k =", i + 1,
                         set.alignment[i].correlation(0, 0, 1));
-            for (int k : {1, 2, 4, 8, 12, 16, 24}) std::printf(" %d: %d", k, set.alignment[i].tolerance_dots(k));
+            for (int k : {1, 2, 4, 8, 12, 16, 24, 96}) std::printf(" %d: %d", k, set.alignment[i].tolerance_dots(k));
             const int k = 24;
             std::printf("\n    at k = 24, correlation at 1/2 and 1 subpixel: x %.3f %.3f, diagonal %.3f %.3f\n",
                         set.alignment[i].correlation(k / 2, 0, k), set.alignment[i].correlation(k, 0, k),
@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     in.common = load(ex + "sun.png", {});
     in.covers = {load(ex + "waves.png", {}), load(ex + "tiles.png", {})};
     in.secrets = {load(ex + "secret-key.png", {}), load(ex + "secret-open.png", {})};
-    run("example 96x96 grey", in);
+    run("example 88x88 grey", in);
     const cv::Size s(256, 256);
     in.common = load(shared + "camera.png", s);
     in.covers = {load(shared + "moon.png", s), load(shared + "astronaut.png", s)};

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the example Magic Sheet images (96 x 96 grey PNGs, authored here, no third-party
+"""Writes the example Magic Sheet images (88 x 88 grey PNGs, authored here, no third-party
 content): three covers (sun, waves, tiles) and two secrets (the words KEY and OPEN).
 Run from anywhere: python3 examples/images/make_images.py"""
 import math
@@ -7,10 +7,10 @@ import os
 import struct
 import zlib
 
-# Drawn on a 200 x 200 design and sampled at 96 x 96: small enough that the set, at the dots per
+# Drawn on a 200 x 200 design and sampled at 88 x 88: small enough that the set, at the dots per
 # subpixel its stacks need to survive 0.2 mm of misregistration, fits an A4 transparency.
 W = H = 200
-SIZE = 96
+SIZE = 88
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # 5 x 7 glyphs of the letters used by the secrets.

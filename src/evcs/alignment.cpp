@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace tessera::evcs {
@@ -10,7 +11,7 @@ namespace tessera::evcs {
 namespace {
 
 constexpr int kPad = 3;  // the largest whole-subpixel offset
-constexpr int kBandRows = 64;  // block rows summed (or preview rows made) at a time
+constexpr int kBandRows = 64;  // subpixel rows summed (or preview rows made) at a time
 
 // Light weights of the planes: one plane (K) is grey; C, M, Y take away R, G, B (luma).
 std::vector<double> plane_weights(std::size_t planes) {
@@ -31,12 +32,6 @@ cv::Mat1b padded_clear(const cv::Mat1b& plane) {
     return out;
 }
 
-double mean_of(const cv::Mat1f& a) { return cv::mean(a)[0]; }
-
-double covariance(const cv::Mat1f& a, double ma, const cv::Mat1f& b, double mb) {
-    return a.dot(b) / static_cast<double>(a.total()) - ma * mb;
-}
-
 }  // namespace
 
 const std::vector<cv::Point>& shift_directions() {
@@ -49,66 +44,44 @@ StackAlignment::StackAlignment(const SheetPlanes& key, const SheetPlanes& pictur
         key[0].cols != 2 * secret.cols || key[0].rows != 2 * secret.rows)
         throw std::invalid_argument("stack alignment: sheets and secret do not match");
     const std::vector<double> weights = plane_weights(key.size());
-    const int w = secret.cols, h = secret.rows;
+    const int w = key[0].cols, h = key[0].rows;
+    cv::Mat1f tone;
+    cv::resize(secret, tone, key[0].size(), 0, 0, cv::INTER_LINEAR);
     std::vector<cv::Mat1b> padded;
     for (const cv::Mat1b& p : picture) padded.push_back(padded_clear(p));
-    // The pairs of offsets whose covariance the shifts need: at most 1 apart per axis.
-    std::vector<std::pair<int, int>> pairs;
-    for (int v = kLo; v <= kHi; ++v)
-        for (int u = kLo; u <= kHi; ++u)
-            for (int dv = 0; dv <= 1; ++dv)
-                for (int du = -1; du <= 1; ++du) {
-                    const int u2 = u + du, v2 = v + dv;
-                    if ((dv == 0 && du < 0) || u2 < kLo || u2 > kHi || v2 > kHi) continue;
-                    const int a = index(u, v), b = index(u2, v2);
-                    pairs.emplace_back(std::min(a, b), std::max(a, b));
-                }
-    // The cell light of every whole-subpixel offset (u, v): picture(p - (u, v)) under key(p),
-    // summed a band of block rows at a time (36 offsets of the whole input as floats would be
-    // 144 bytes per input pixel).
-    std::vector<double> sum(kSpan * kSpan, 0), with_secret(kSpan * kSpan, 0), products(pairs.size(), 0);
-    std::vector<cv::Mat1f> light(kSpan * kSpan);
+    // The light of every whole-subpixel offset (u, v): picture(p - (u, v)) under key(p), a band
+    // of rows at a time (36 offsets of the whole sheet as floats would be 576 bytes per input pixel).
+    std::vector<double> sum(kSpan * kSpan, 0), squares(kSpan * kSpan, 0), with_secret(kSpan * kSpan, 0);
+    cv::Mat1f light;
     for (int y0 = 0; y0 < h; y0 += kBandRows) {
         const int y1 = std::min(h, y0 + kBandRows);
+        const cv::Mat1f band_tone = tone.rowRange(y0, y1);
         for (int v = kLo; v <= kHi; ++v)
             for (int u = kLo; u <= kHi; ++u) {
-                cv::Mat1f& l = light[index(u, v)];
-                l = cv::Mat1f::zeros(y1 - y0, w);
+                light = cv::Mat1f::zeros(y1 - y0, w);
                 for (std::size_t c = 0; c < key.size(); ++c) {
-                    const cv::Mat1b& k = key[c];
-                    const cv::Mat1b& pic = padded[c];
-                    const float weight = static_cast<float>(weights[c] / 4);
-                    for (int by = y0; by < y1; ++by) {
-                        float* out = l[by - y0];
-                        for (int dy = 0; dy < 2; ++dy) {
-                            const int y = 2 * by + dy;
-                            const std::uint8_t* kr = k[y];
-                            const std::uint8_t* pr = pic[y - v + kPad] - u + kPad;
-                            for (int bx = 0; bx < w; ++bx)
-                                out[bx] += weight * static_cast<float>((kr[2 * bx] & pr[2 * bx]) +
-                                                                       (kr[2 * bx + 1] & pr[2 * bx + 1]));
-                        }
+                    const float weight = static_cast<float>(weights[c]);
+                    for (int y = y0; y < y1; ++y) {
+                        float* out = light[y - y0];
+                        const std::uint8_t* kr = key[c][y];
+                        const std::uint8_t* pr = padded[c][y - v + kPad] - u + kPad;
+                        for (int x = 0; x < w; ++x) out[x] += weight * static_cast<float>(kr[x] & pr[x]);
                     }
                 }
+                const int t = index(u, v);
+                sum[t] += cv::sum(light)[0];
+                squares[t] += light.dot(light);
+                with_secret[t] += light.dot(band_tone);
             }
-        const cv::Mat1f band_secret = secret.rowRange(y0, y1);
-        for (std::size_t t = 0; t < light.size(); ++t) {
-            sum[t] += cv::sum(light[t])[0];
-            with_secret[t] += light[t].dot(band_secret);
-        }
-        for (std::size_t p = 0; p < pairs.size(); ++p) products[p] += light[pairs[p].first].dot(light[pairs[p].second]);
     }
     const double n = static_cast<double>(w) * h;
-    const double ms = mean_of(secret);
-    var_secret_ = covariance(secret, ms, secret, ms);
-    mean_.resize(light.size());
-    cov_secret_.resize(light.size());
-    for (std::size_t t = 0; t < light.size(); ++t) {
-        mean_[t] = sum[t] / n;
-        cov_secret_[t] = with_secret[t] / n - mean_[t] * ms;
+    mean_secret_ = cv::mean(tone)[0];
+    var_secret_ = tone.dot(tone) / n - mean_secret_ * mean_secret_;
+    for (std::size_t t = 0; t < sum.size(); ++t) {
+        mean_.push_back(sum[t] / n);
+        square_.push_back(squares[t] / n);
+        with_secret_.push_back(with_secret[t] / n);
     }
-    for (std::size_t p = 0; p < pairs.size(); ++p)
-        cov_[pairs[p]] = products[p] / n - mean_[pairs[p].first] * mean_[pairs[p].second];
 }
 
 double StackAlignment::correlation(int dx, int dy, int k) const {
@@ -116,22 +89,19 @@ double StackAlignment::correlation(int dx, int dy, int k) const {
         throw std::invalid_argument("stack alignment: shift beyond two subpixels");
     const auto [qx, rx] = split_shift(dx, k);
     const auto [qy, ry] = split_shift(dy, k);
-    int terms[4];
-    double w[4];
+    // Each dot sees one of four offsets: the weighted sums are the moments over all dots.
+    double mean = 0, square = 0, with_secret = 0;
     for (int b = 0; b < 2; ++b)
         for (int a = 0; a < 2; ++a) {
-            terms[2 * b + a] = index(qx + a, qy + b);
-            w[2 * b + a] = (a ? rx : k - rx) * static_cast<double>(b ? ry : k - ry) / (static_cast<double>(k) * k);
+            const double wt = (a ? rx : k - rx) * static_cast<double>(b ? ry : k - ry) / (static_cast<double>(k) * k);
+            const int t = index(qx + a, qy + b);
+            mean += wt * mean_[t];
+            square += wt * square_[t];
+            with_secret += wt * with_secret_[t];
         }
-    double cov = 0, var = 0;
-    for (int i = 0; i < 4; ++i) {
-        if (w[i] == 0) continue;
-        cov += w[i] * cov_secret_[terms[i]];
-        for (int j = 0; j < 4; ++j)
-            if (w[j] != 0) var += w[i] * w[j] * cov_.at({std::min(terms[i], terms[j]), std::max(terms[i], terms[j])});
-    }
+    const double var = square - mean * mean;
     if (var <= 1e-15 || var_secret_ <= 0) return 0;
-    return cov / std::sqrt(var * var_secret_);
+    return (with_secret - mean * mean_secret_) / std::sqrt(var * var_secret_);
 }
 
 int StackAlignment::tolerance_dots(int k) const {

@@ -1,17 +1,22 @@
 // How a stack survives hand stacking: the picture sheet shifted against the key (common) sheet
 // by whole printer dots, simulated on the printed bitmaps (each subpixel is k x k dots).
 //
-// Measure: the light the stack passes in each cell of the block grid (an input pixel, 2k x 2k
-// dots; outside its image a sheet is clear film), in luma for colour sets, correlated with the
-// secret's tone at input resolution. A dot shift d = q k + r falls between whole-subpixel
-// offsets q and q + 1 with area weights (k - r) / k and r / k per axis, so the cell light is a
-// weighted sum of four block sums of key AND offset picture, and its correlation follows from
-// the means and covariances of those block sums, tabulated once per stack: every shift, at
-// every k, costs a few dozen flops. The figures depend on the shift in subpixels only.
+// Measure: the Pearson correlation, over every printer dot of the image, of the light the
+// stack passes (in luma for colour sets; outside its image a sheet is clear film) with the
+// secret's tone scaled up bilinearly. No blur and no cells: it is what a check that rasterises
+// both sheets, moves one and correlates the stack with the secret finds, and it does not
+// depend on where a grid of cells falls (a coarser cell grid aligned with the blocks would
+// split light gathered at block corners, a structure the tolerant arrangement relies on).
+//
+// A dot shift d = q k + r falls between whole-subpixel offsets q and q + 1: per axis the first
+// k - r dots of each key subpixel see the picture at offset q, the last r at q + 1. So every
+// dot of the stack is the light of one of four whole-subpixel offsets, over area fractions
+// (k - r) / k and r / k per axis, and the mean light, the mean square light and the light's
+// product with the secret are those fractions' weighted sums of per-offset sums, tabulated
+// once per stack at subpixel resolution (the secret taken constant over a subpixel): every
+// shift, at every k, costs a few flops. The figures depend on the shift in subpixels only.
 #pragma once
-#include <map>
 #include <opencv2/core.hpp>
-#include <utility>
 #include <vector>
 
 #include "core/image.hpp"
@@ -39,7 +44,7 @@ struct AlignmentFigures {
 class StackAlignment {
 public:
     // key, picture: the two sheets (same planes and size); secret: its tone at input size
-    // (luma for colour sets), CV_32F.
+    // (luma for colour sets), CV_32F; the sheets are twice its size.
     StackAlignment(const SheetPlanes& key, const SheetPlanes& picture, const cv::Mat1f& secret);
     // Correlation of the stack with the picture shifted by (dx, dy) dots, |dx|, |dy| <= 2k.
     double correlation(int dx_dots, int dy_dots, int dots_per_subpixel) const;
@@ -51,9 +56,10 @@ private:
     static constexpr int kLo = -2, kHi = 3;  // whole-subpixel offsets a shift of <= 2k dots touches
     static constexpr int kSpan = kHi - kLo + 1;
     static int index(int u, int v) { return (v - kLo) * kSpan + (u - kLo); }
-    std::vector<double> mean_, cov_secret_;  // per offset
-    std::map<std::pair<int, int>, double> cov_;  // between offsets at most 1 apart per axis
-    double var_secret_ = 0;
+    // Per offset, over the subpixels of the image: mean light, mean squared light, mean light
+    // times the secret.
+    std::vector<double> mean_, square_, with_secret_;
+    double mean_secret_ = 0, var_secret_ = 0;
 };
 
 // The 8 unit directions the figures walk: x, y and diagonals, both signs.

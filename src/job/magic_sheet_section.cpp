@@ -118,8 +118,9 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
          "(bilinear): MSSIM (Wang et al. 2004, 11x11 Gaussian window) and PSNR; colour sheets in luma\",\n"
       << "  \"alignment_protocol\": \"the share sheet moved against the common sheet by whole printer dots (x, y "
          "and diagonals, up to two subpixels), simulated on the printed bitmaps with clear film around them; the "
-         "light of each input pixel's cell of the stack (luma for colour) correlated with the secret; tolerance: the "
-         "largest shift keeping at least half the aligned cell correlation in all 8 directions\",\n"
+         "light of every dot of the stack (luma for colour) correlated with the secret scaled to the sheet "
+         "(bilinear); tolerance: the largest shift keeping at least half the aligned dot correlation in all 8 "
+         "directions\",\n"
       << "  \"sheets\": [\n";
     for (std::size_t k = 0; k < set.sheets.size(); ++k) {
         o << "    {\"sheet\": \"" << sheet_name(k)
@@ -134,7 +135,7 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
         const evcs::AlignmentFigures a = set.alignment[i].figures(design.layout.dots_per_subpixel);
         o << "    {\"stack\": \"stack" << i + 1 << "\", \"sheets\": [\"common\", \"share" << i + 1
           << "\"], \"secret_correlation\": " << json_number(r.stack_secret_correlation[i])
-          << ", \"cell_correlation\": " << json_number(a.aligned)
+          << ", \"dot_correlation\": " << json_number(a.aligned)
           << ", \"alignment_tolerance_mm\": " << json_number(a.tolerance_dots * mm)
           << ", \"alignment_tolerance_dots\": " << a.tolerance_dots << ", \"shifted_preview\": "
           << json_string(shifted_preview_name(job, i + 1)) << ",\n      \"shifts\": [";

@@ -10,11 +10,12 @@ using namespace tessera::evcs;
 namespace {
 
 // Brute force at printer dots: every subpixel k x k dots, the picture moved by (dx, dy) dots
-// with clear film around it, light averaged over each input pixel's 2k x 2k cell.
+// with clear film around it, the light of every dot correlated with the secret scaled to the
+// subpixels (bilinear) and held over each subpixel's dots.
 double dot_correlation(const SheetPlanes& key, const SheetPlanes& picture, const cv::Mat1f& secret, int dx, int dy,
                        int k) {
     const double w3[] = {0.299, 0.587, 0.114};
-    cv::Mat1f cells = cv::Mat1f::zeros(secret.size());
+    cv::Mat1f light;
     for (std::size_t c = 0; c < key.size(); ++c) {
         cv::Mat1b kd, pd;
         cv::resize(key[c], kd, {}, k, k, cv::INTER_NEAREST);
@@ -25,16 +26,17 @@ double dot_correlation(const SheetPlanes& key, const SheetPlanes& picture, const
                 const int sx = x - dx, sy = y - dy;
                 if (sx >= 0 && sy >= 0 && sx < pd.cols && sy < pd.rows) moved(y, x) = pd(sy, sx);
             }
-        cv::Mat1f light;
-        cv::Mat1b(kd & moved).convertTo(light, CV_32F);
-        cv::Mat1f cell;
-        cv::resize(light, cell, secret.size(), 0, 0, cv::INTER_AREA);
-        cells += cell * (key.size() == 1 ? 1.0 : w3[c]);
+        cv::Mat1f plane;
+        cv::Mat1b(kd & moved).convertTo(plane, CV_32F, key.size() == 1 ? 1.0 : w3[c]);
+        light = c == 0 ? plane : cv::Mat1f(light + plane);
     }
+    cv::Mat1f tone, dots;
+    cv::resize(secret, tone, key[0].size(), 0, 0, cv::INTER_LINEAR);
+    cv::resize(tone, dots, light.size(), 0, 0, cv::INTER_NEAREST);
     cv::Scalar ma, sa, mb, sb;
-    cv::meanStdDev(cells, ma, sa);
-    cv::meanStdDev(secret, mb, sb);
-    return cv::Mat1f(cells - ma[0]).dot(cv::Mat1f(secret - mb[0])) / (cells.total() * sa[0] * sb[0]);
+    cv::meanStdDev(light, ma, sa);
+    cv::meanStdDev(dots, mb, sb);
+    return cv::Mat1f(light - ma[0]).dot(cv::Mat1f(dots - mb[0])) / (light.total() * sa[0] * sb[0]);
 }
 
 cv::Mat1f secret_luma(const cv::Mat& secret) {
@@ -47,7 +49,7 @@ cv::Mat1f secret_luma(const cv::Mat& secret) {
 }  // namespace
 
 TEST_CASE("shifted stacks: the tabulated correlation is the brute-force one at printer dots", "[evcs][alignment]") {
-    // 150 rows: the tables are summed in bands of 64 block rows.
+    // 150 rows (300 subpixel rows): the tables are summed in bands of 64 subpixel rows.
     for (const auto& [mode, size] : {std::pair{SheetMode::gray, cv::Size(40, 32)}, std::pair{SheetMode::color, cv::Size(40, 32)},
                                      std::pair{SheetMode::color, cv::Size(24, 150)}}) {
         INFO(name_of(kSheetModeNames, mode) << " " << size);

@@ -7,6 +7,7 @@
 
 #include "evcs/leakage.hpp"
 #include "evcs/magic_sheet.hpp"
+#include "evcs/quality.hpp"
 #include "test_images.hpp"
 
 using namespace tessera::evcs;
@@ -101,8 +102,8 @@ TEST_CASE("tolerant: encoding is reproducible from the seed and varies with it",
     CHECK(cv::countNonZero(x.common != z.common) > 0);
 }
 
-TEST_CASE("tolerant: a wider alignment tolerance than the plain arrangement, still recognisable", "[evcs][tolerant]") {
-    // The example job's images (96 x 96 grey; the secrets are words).
+TEST_CASE("tolerant: 1.5 times the alignment tolerance of the plain arrangement, still recognisable", "[evcs][tolerant]") {
+    // The example job's images (88 x 88 grey; the secrets are words).
     auto image = [](const char* name) {
         cv::Mat f;
         cv::imread(std::string(TESSERA_SOURCE_DIR "/examples/images/") + name, cv::IMREAD_GRAYSCALE).convertTo(f, CV_32F, 1.0 / 255);
@@ -113,16 +114,26 @@ TEST_CASE("tolerant: a wider alignment tolerance than the plain arrangement, sti
     in.covers = {image("waves.png"), image("tiles.png")};
     in.secrets = {image("secret-key.png"), image("secret-open.png")};
     const MagicSheetSet plain = make_magic_sheets(in, false, {}, tessera::Rng(2026));
+    const MagicSheetSet optimised = make_magic_sheets(in, true, {}, tessera::Rng(2026));
     in.arrangement = Arrangement::tolerant;
     const MagicSheetSet tolerant = make_magic_sheets(in, false, {}, tessera::Rng(2026));
     CHECK_THROWS_AS(make_magic_sheets(in, true, {}, tessera::Rng(2026)), std::invalid_argument);
-    const int k = 24;
+    // At 96 dots per subpixel the tolerance is nearly continuous (1/96 of a subpixel a step).
+    const int k = 96;
     for (std::size_t i = 0; i < 2; ++i) {
         INFO("stack " << i + 1);
-        const int p = plain.alignment[i].tolerance_dots(k), t = tolerant.alignment[i].tolerance_dots(k);
-        INFO("plain " << p << " dots, tolerant " << t << " dots at " << k << " dots per subpixel");
+        const int p = plain.alignment[i].tolerance_dots(k), o = optimised.alignment[i].tolerance_dots(k),
+                  t = tolerant.alignment[i].tolerance_dots(k);
+        INFO("plain " << p << " dots (optimised " << o << "), tolerant " << t << " dots at " << k << " dots per subpixel");
         INFO("blurred stack correlation " << tolerant.report.stack_secret_correlation[i]);
-        CHECK(t >= p + 1);
-        CHECK(tolerant.report.stack_secret_correlation[i] >= 0.4);
+        CHECK(2 * t >= 3 * p);
+        CHECK(2 * t >= 3 * o);
+        // Recognisable: the blurred stack shows its secret, and it alone.
+        const double shown = tolerant.report.stack_secret_correlation[i];
+        CHECK(shown >= 0.4);
+        const cv::Mat1b stack = stacked(tolerant.sheets[0], tolerant.sheets[i + 1])[0];
+        const SheetRows rows = [&](int y0, int y1) { return sheet_tone(stack.rowRange(y0, y1)); };
+        for (const cv::Mat* other : {&in.common, &in.covers[0], &in.covers[1], &in.secrets[1 - i]})
+            CHECK(shown >= blurred_correlation(rows, stack.cols, stack.rows, *other) + 0.2);
     }
 }

@@ -134,21 +134,21 @@ TEST_CASE("a colour magic sheet prints exactly what its previews show, and its s
 }
 
 // The tolerance measured on the rasterised PDFs, independently of the report: the share's ink
-// moved by whole dots (clear film around it), light where neither sheet has ink, averaged
-// over each input pixel's cell, correlated with the secret image.
+// moved by whole dots (clear film around it), light where neither sheet has ink, correlated
+// dot by dot with the secret image scaled to the raster (bilinear).
 static int raster_tolerance_dots(const cv::Mat1b& key_ink, const cv::Mat1b& share_ink, const cv::Mat1f& secret, int k) {
     auto corr = [&](int dx, int dy) {
         cv::Mat1b moved(share_ink.size(), std::uint8_t(0));
         const cv::Rect all({0, 0}, share_ink.size());
         const cv::Rect to = all & (all + cv::Point(dx, dy));
         share_ink(to - cv::Point(dx, dy)).copyTo(moved(to));
-        cv::Mat1f light, cells;
+        cv::Mat1f light, tone;
         cv::Mat1b(~(key_ink | moved)).convertTo(light, CV_32F, 1.0 / 255);
-        cv::resize(light, cells, secret.size(), 0, 0, cv::INTER_AREA);
+        cv::resize(secret, tone, light.size(), 0, 0, cv::INTER_LINEAR);
         cv::Scalar ma, sa, mb, sb;
-        cv::meanStdDev(cells, ma, sa);
-        cv::meanStdDev(secret, mb, sb);
-        return cv::Mat1f(cells - ma[0]).dot(cv::Mat1f(secret - mb[0])) / (cells.total() * sa[0] * sb[0]);
+        cv::meanStdDev(light, ma, sa);
+        cv::meanStdDev(tone, mb, sb);
+        return cv::Mat1f(light - ma[0]).dot(cv::Mat1f(tone - mb[0])) / (light.total() * sa[0] * sb[0]);
     };
     const double half = corr(0, 0) / 2;
     for (int d = 1; d <= 2 * k; ++d)

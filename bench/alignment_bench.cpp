@@ -1,5 +1,5 @@
 // Alignment tolerance on the example job's images (examples/images, 88x88 grey) and on the
-// shared test images, for the plain arrangement (optimised and not) and the tolerant one
+// shared test images (grey and colour), for the plain arrangement (optimised and not) and the tolerant one
 // (arrangement.hpp): the tolerance in dots at several dots per subpixel, the aligned
 // correlations, the covers' MSSIM and how far each stack stands above the other secrets and
 // the covers.
@@ -23,6 +23,14 @@ static cv::Mat load(const std::string& path, cv::Size size) {
     return f;
 }
 
+// An input's tone as the stacks are compared with it (luma for colour).
+static cv::Mat1f tone(const cv::Mat& m) {
+    if (m.channels() == 1) return m;
+    cv::Mat1f g;
+    cv::cvtColor(m, g, cv::COLOR_RGB2GRAY);
+    return g;
+}
+
 static void run(const char* title, MagicSheetInputs base) {
     for (const auto& [arrangement, optimise] :
          {std::pair{Arrangement::plain, true}, std::pair{Arrangement::plain, false}, std::pair{Arrangement::tolerant, false}}) {
@@ -36,12 +44,17 @@ static void run(const char* title, MagicSheetInputs base) {
         // Recognisability: each blurred stack against the other secrets and every cover.
         std::printf("; best other secret or cover");
         for (std::size_t i = 0; i < set.alignment.size(); ++i) {
-            const cv::Mat1b stack = stacked(set.sheets[0], set.sheets[i + 1])[0];
-            const SheetRows rows = [&](int y0, int y1) { return sheet_tone(stack.rowRange(y0, y1)); };
-            double best = blurred_correlation(rows, stack.cols, stack.rows, base.common);
+            const SheetPlanes stack = stacked(set.sheets[0], set.sheets[i + 1]);
+            const SheetRows rows = [&](int y0, int y1) {
+                if (stack.size() == 1) return sheet_tone(stack[0].rowRange(y0, y1));
+                return cv::Mat1f(0.299f * sheet_tone(stack[0].rowRange(y0, y1)) + 0.587f * sheet_tone(stack[1].rowRange(y0, y1)) +
+                                 0.114f * sheet_tone(stack[2].rowRange(y0, y1)));
+            };
+            const int w = stack[0].cols, h = stack[0].rows;
+            double best = blurred_correlation(rows, w, h, tone(base.common));
             for (std::size_t j = 0; j < base.covers.size(); ++j) {
-                best = std::max(best, blurred_correlation(rows, stack.cols, stack.rows, base.covers[j]));
-                if (j != i) best = std::max(best, blurred_correlation(rows, stack.cols, stack.rows, base.secrets[j]));
+                best = std::max(best, blurred_correlation(rows, w, h, tone(base.covers[j])));
+                if (j != i) best = std::max(best, blurred_correlation(rows, w, h, tone(base.secrets[j])));
             }
             std::printf(" %.3f", best);
         }
@@ -72,4 +85,16 @@ int main(int argc, char** argv) {
     in.covers = {load(shared + "moon.png", s), load(shared + "astronaut.png", s)};
     in.secrets = {load(shared + "text.png", s), load(shared + "horse.png", s)};
     run("shared 256x256 grey", in);
+    in.mode = SheetMode::color;
+    auto rgb = [&](const char* name) { return tessera::job::read_input_image(shared + name, true, {}); };
+    in.common = rgb("chelsea.png");
+    cv::resize(in.common, in.common, s, 0, 0, cv::INTER_AREA);
+    cv::Mat coffee = rgb("coffee.png"), astronaut = rgb("astronaut.png"), horse, text;
+    cv::resize(coffee, coffee, s, 0, 0, cv::INTER_AREA);
+    cv::resize(astronaut, astronaut, s, 0, 0, cv::INTER_AREA);
+    cv::cvtColor(load(shared + "horse.png", s), horse, cv::COLOR_GRAY2RGB);
+    cv::cvtColor(load(shared + "text.png", s), text, cv::COLOR_GRAY2RGB);
+    in.covers = {coffee, astronaut};
+    in.secrets = {horse, text};
+    run("shared 256x256 colour", in);
 }

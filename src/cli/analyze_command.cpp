@@ -18,6 +18,8 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/json.hpp"
+#include "job/manifest.hpp"
+#include "print/provenance.hpp"
 #include "print/spectrum_plot.hpp"
 #include "sampler/analysis.hpp"
 #include "sampler/run_spectra.hpp"
@@ -236,7 +238,13 @@ std::string to_json(const std::vector<Run>& runs, const std::vector<Analysis>& a
     for (std::size_t c = 0; c < sp.classes.size(); ++c)
         spectrum_json(w, sp.classes[c], figures.empty() ? Figures{} : figures[c + 1]);
     w.end_array().end_object();
-    return w.end_object().str() + "\n";
+    // The sample set the report describes: each file's name (no folders) and the digest the run
+    // manifest takes of input bytes (job/manifest.hpp), so a report names its CSVs wherever it is.
+    w.key("provenance").begin_object().key("software").string(print::kSoftware).key("inputs").begin_array();
+    for (const Run& r : runs)
+        w.begin_object().key("name").string(fs::path(r.file).filename().string())
+            .key("hash").string(job::Digest().add_file(r.file).hex()).end_object();
+    return w.end_array().end_object().end_object().str() + "\n";
 }
 
 void print_row(std::ostream& o, const std::string& name, const SetStats& s, double share) {

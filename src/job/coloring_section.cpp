@@ -96,7 +96,8 @@ std::string file_of(const ColoringJob& job, std::size_t rank, print::TileFormat 
     return job.name + "-" + std::to_string(rank) + print::extension(f);
 }
 
-std::string colorings_json(const ColoringJob& job, const UsedPalette& used, const std::vector<coloring::Ranking>& rankings) {
+std::string colorings_json(const ColoringJob& job, const UsedPalette& used, const std::vector<coloring::Ranking>& rankings,
+                           const print::Provenance& provenance) {
     const auto& groups = job.tmpl.labels.groups;
     JsonWriter w(2);  // one line per top-level key and per coloring
     w.begin_object().key("name").string(job.name).key("template").string(job.template_name).key("groups").begin_array();
@@ -120,8 +121,8 @@ std::string colorings_json(const ColoringJob& job, const UsedPalette& used, cons
         for (const print::TileFormat f : job.formats) w.string(file_of(job, r + 1, f));
         w.end_array().end_object();
     }
-    w.end_array().key("overview").string(job.name + "-overview.png").end_object();
-    return w.str() + "\n";
+    w.end_array().key("overview").string(job.name + "-overview.png");
+    return print::provenance_json(w.key("provenance"), provenance).end_object().str() + "\n";
 }
 
 void write_coloring(const ColoringJob& job, const std::vector<Rgb>& colors, print::TileFormat f, const fs::path& path,
@@ -271,7 +272,7 @@ void run_coloring(const ColoringJob& job, const Context& context) {
     }
     write_png(context.output(job.name, "-overview.png"), coloring::coloring_overview(job.tmpl, shown),
               PngOptions{0, context.provenance.fields()});
-    write_file_atomic(context.output(job.name, ".colorings.json"), colorings_json(job, used, rankings));
+    write_file_atomic(context.output(job.name, ".colorings.json"), colorings_json(job, used, rankings, context.provenance));
 }
 
 Estimate estimate_coloring(const ColoringJob& job) {

@@ -98,7 +98,8 @@ std::string shifted_preview_name(const MagicSheetJob& job, std::size_t stack) {
     return job.name + "-stack" + std::to_string(stack) + "-shifted.png";
 }
 
-std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set, const Design& design) {
+std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set, const Design& design,
+                        const print::Provenance& provenance) {
     const evcs::MagicSheetReport& r = set.report;
     std::ostringstream o;
     o << "{\n  \"name\": " << json_string(job.name) << ",\n  \"mode\": \"" << name_of(evcs::kSheetModeNames, job.inputs.mode)
@@ -152,7 +153,8 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
         o << ", \"with_optimization\": " << json_number(r.leakage_optimised)
           << ", \"bound\": " << json_number(evcs::OptimiseOptions{}.max_leakage) << ", \"guard_retries\": " << r.leakage_retries
           << ", \"guard_fell_back\": " << (r.leakage_fallback ? "true" : "false");
-    o << "}\n}\n";
+    JsonWriter made;  // the record as every report has it (print/provenance.hpp), last
+    o << "},\n  \"provenance\": " << print::provenance_json(made, provenance).str() << "\n}\n";
     return o.str();
 }
 
@@ -278,7 +280,7 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
             const int k = d.layout.dots_per_subpixel, t = set.alignment[i].tolerance_dots(k);
             return tessera::png_bytes(evcs::shifted_stack_preview(set.sheets[0], set.sheets[i + 1], t, t, k), png);
         });
-    tasks.emplace_back([&] { return report_json(job, set, d); });
+    tasks.emplace_back([&] { return report_json(job, set, d, context.provenance); });
     if (names.size() != tasks.size()) throw std::logic_error("magic sheet outputs out of step with their list");
     std::vector<std::string> files(tasks.size());
     parallel_for(static_cast<int>(tasks.size()), options.threads, [&](int t) { files[t] = tasks[t](); });

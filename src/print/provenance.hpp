@@ -7,7 +7,14 @@
 #include <utility>
 #include <vector>
 
+namespace tessera {
+class JsonWriter;
+}
+
 namespace tessera::print {
+
+// What every record names as the software: "Tessera 0.1.0".
+inline constexpr char kSoftware[] = "Tessera " TESSERA_VERSION;
 
 struct Provenance {
     std::string job_file;  // the job file's name (no folders: they differ between machines)
@@ -22,5 +29,10 @@ struct Provenance {
     // tessera:version, tessera:hash.
     std::vector<std::pair<std::string, std::string>> fields() const;
 };
+
+// The record as a report's "provenance" object, the same values as the PDFs and PNGs carry:
+//   {"software": "Tessera 0.1.0", "job": "garden.toml", "section": "tile/garden", "seed": 3, "hash": "1f..."}
+// Writes a value: call it after w.key("provenance"), the report's last top-level key.
+JsonWriter& provenance_json(JsonWriter& w, const Provenance& p);
 
 }  // namespace tessera::print

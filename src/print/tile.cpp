@@ -70,24 +70,23 @@ void write_sheet_pdf(const TileSpec& spec, const std::string& tile_pdf, const Sh
 void write_sheet_report(const TileSpec& spec, const PrintSettings& print, const SheetGeometry& g, RasterSize tile,
                         const std::filesystem::path& stem) {
     const std::string warning = repeat_fit_warning(print.sheet->width_mm, spec.width_mm);
-    std::string panels;
+    JsonWriter w(1);  // one line per top-level key
+    w.begin_object().key("sheet").begin_object().key("width_mm").number(print.sheet->width_mm);
+    w.key("length_mm").number(print.sheet->length_mm).key("bleed_mm").number(print.bleed_mm).key("marks").boolean(print.marks);
+    w.key("repeat").string(spec.repeat.kind).key("repeats_across").number(print.sheet->width_mm / spec.width_mm, 6);
+    w.key("tile_px").begin_array().integer(tile.width).integer(tile.height).end_array();
+    w.key("sheet_px").begin_array().integer(g.width()).integer(g.height()).end_array();
+    w.key("trim_px").begin_array().integer(g.trim_width).integer(g.trim_height).end_array();
+    w.key("trim_origin_px").integer(g.margin + g.bleed).end_object().key("panels").begin_array();
     for (const SheetPart& part : sheet_parts(*print.sheet, spec.dpi))
         if (!part.label.empty())
-            panels += std::string(panels.empty() ? "" : ", ") + "{\"file\": " + json_string(stem.filename().string() + part.suffix) +
-                      ", \"offset_mm\": " + json_number(part.offset_mm) + ", \"offset_px\": " + std::to_string(part.offset_px) + "}";
-    std::string json = "{\n  \"sheet\": {\"width_mm\": " + json_number(print.sheet->width_mm) +
-                       ", \"length_mm\": " + json_number(print.sheet->length_mm) + ", \"bleed_mm\": " +
-                       json_number(print.bleed_mm) + ", \"marks\": " + (print.marks ? "true" : "false") +
-                       ", \"repeat\": " + json_string(spec.repeat.kind) + ", \"repeats_across\": " +
-                       json_number(print.sheet->width_mm / spec.width_mm, 6) + ", \"tile_px\": [" +
-                       std::to_string(tile.width) + ", " + std::to_string(tile.height) + "], \"sheet_px\": [" +
-                       std::to_string(g.width()) + ", " + std::to_string(g.height()) + "], \"trim_px\": [" +
-                       std::to_string(g.trim_width) + ", " + std::to_string(g.trim_height) + "], \"trim_origin_px\": " +
-                       std::to_string(g.margin + g.bleed) + "},\n  \"panels\": [" + panels + "],\n  \"warnings\": [" +
-                       (warning.empty() ? "" : json_string(warning)) + "]\n}\n";
+            w.begin_object().key("file").string(stem.filename().string() + part.suffix).key("offset_mm").number(part.offset_mm)
+                .key("offset_px").integer(part.offset_px).end_object();
+    w.end_array().key("warnings").strings(warning.empty() ? std::vector<std::string>{} : std::vector<std::string>{warning});
+    if (!print.provenance.empty()) provenance_json(w.key("provenance"), print.provenance);
     std::filesystem::path report = stem;
     report += ".report.json";
-    write_file_atomic(report, json);
+    write_file_atomic(report, w.end_object().str() + "\n");
 }
 
 // Every file of the sheet (or panels): vector from the tile's PDF, raster from the tile's

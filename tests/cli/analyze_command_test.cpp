@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "core/rng.hpp"
+#include "job/manifest.hpp"
 #include "sampler/samples_csv.hpp"
 #include "sampler/sampler.hpp"
 #include "support.hpp"
@@ -91,6 +92,49 @@ TEST_CASE("analyze takes the repeat and tile from the CSV's comment line, and re
     const auto straight = test::tessera("analyze " + quote(csv) + " --repeat straight --json");
     REQUIRE(straight.exit_code == 0);
     CHECK(json_number(straight.out, "min_spacing_mm") == Approx(std::sqrt(85.0)));
+}
+
+// The "provenance" object of analyze's JSON, read with Python's json module: the last top-level
+// key, the software, then each input's name and hash, one a line.
+static std::string json_provenance(const test::TempDir& dir, const std::string& json) {
+    test::write_file(dir.path / "report.json", json);
+    const auto r = test::run("python3 -c 'import json, sys\nd = json.load(open(sys.argv[1]))\np = d[\"provenance\"]\n"
+                             "print(list(d)[-1], p[\"software\"], *[i[\"name\"] + \" \" + i[\"hash\"] for i in p[\"inputs\"]], "
+                             "sep=\"\\n\")' " + quote(dir.path / "report.json"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    return r.out;
+}
+
+TEST_CASE("analyze's JSON names the sample set: each CSV's name and the manifest's digest of its bytes", "[cli][analyze]") {
+    test::TempDir dir;
+    const auto csv = dir.path / "sets/a/tile.samples.csv";
+    std::filesystem::create_directories(csv.parent_path());
+    const std::string bytes = "# repeat=straight size_mm=20,20\nx_mm,y_mm,class,angle_deg,a_mm,b_mm\n1,10,0,0,1,1\n19,1,1,0,1,1\n";
+    test::write_file(csv, bytes);
+    const std::string hash = job::Digest().add_file(csv).hex();
+    REQUIRE(hash.size() == 16);
+    const auto r = test::tessera("analyze " + quote(csv) + " --json");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(json_provenance(dir, r.out) == "provenance\nTessera " TESSERA_VERSION "\ntile.samples.csv " + hash + "\n");
+    CHECK(test::tessera("analyze " + quote(csv) + " --json").out == r.out);  // deterministic
+
+    // The same bytes elsewhere: the same record (no folders in it); one byte changed: another hash.
+    const auto moved = dir.path / "elsewhere/tile.samples.csv";
+    std::filesystem::create_directories(moved.parent_path());
+    test::write_file(moved, bytes);
+    CHECK(json_provenance(dir, test::tessera("analyze " + quote(moved) + " --json").out) ==
+          "provenance\nTessera " TESSERA_VERSION "\ntile.samples.csv " + hash + "\n");
+    std::string edited = bytes;
+    edited[edited.find("19,1") + 1] = '8';  // 18,1: still in the tile
+    const auto other = dir.path / "other.csv";
+    test::write_file(other, edited);
+    const std::string other_hash = job::Digest().add_file(other).hex();
+    CHECK(other_hash != hash);
+    // Several runs: every input, in order.
+    CHECK(json_provenance(dir, test::tessera("analyze " + quote(csv) + " " + quote(other) + " --json").out) ==
+          "provenance\nTessera " TESSERA_VERSION "\ntile.samples.csv " + hash + "\nother.csv " + other_hash + "\n");
 }
 
 TEST_CASE("analyze rejects bad input with exit code 2 and a positioned message", "[cli][analyze]") {

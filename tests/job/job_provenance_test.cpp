@@ -1,8 +1,9 @@
 // Provenance: every tile output records the job file, section, seed, Tessera version and a hash
 // of the section and its inputs (PDF Info and XMP, SVG <metadata>, PNG tEXt, TIFF ImageDescription
-// and Software); the
+// and Software), and every report JSON the same values in its "provenance" object; the
 // hash follows the inputs' bytes and the section's keys, and reruns stay byte-identical.
 #include <catch2/catch.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <regex>
 
@@ -74,4 +75,86 @@ TEST_CASE("tile outputs record how they were made", "[job][provenance]") {
     test::write_file(dir.path / "leaf.svg", test::read_file(leaf));
     CHECK(hash_in(test::read_file(run("restored", job_text(dir.path / "leaf.svg")) / "t.tiff")) == hash);
     CHECK(hash_in(test::read_file(run("keyed", job_text(dir.path / "leaf.svg", "background = \"#EEEEEE\"\n")) / "t.tiff")) != hash);
+}
+
+namespace {
+
+// The "provenance" object of a report JSON, read with Python's json module: software, job,
+// section, seed, hash, one a line, after the report's last top-level key.
+std::string report_provenance(const std::filesystem::path& report) {
+    const auto r = test::run("python3 -c 'import json, sys\nd = json.load(open(sys.argv[1]))\np = d[\"provenance\"]\n"
+                             "print(list(d)[-1], p[\"software\"], p[\"job\"], p[\"section\"], p[\"seed\"], p[\"hash\"], "
+                             "sep=\"\\n\")' '" + report.string() + "'");
+    INFO(report.string() << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+    return r.out;
+}
+
+// A job with a report of every kind: a tile's sheet report, a colouring's colorings.json and a
+// Magic Sheet's report.json.
+std::string reports_job(int seed) {
+    return "version = 1\nseed = " + std::to_string(seed) +
+           "\n[[tile]]\nname = \"t\"\nsize_mm = [20, 20]\ndpi = 50\nformats = [\"pdf\", \"png\"]\n"
+           "[tile.sheet]\nwidth_mm = 60\nlength_mm = 40\n[[tile.class]]\nelement = \"leaf.svg\"\nsize_mm = 5\n"
+           "[[coloring]]\nname = \"c\"\ntemplate = \"" + (test::source_dir() / "templates/polka-dots.svg").string() +
+           "\"\npalette = [\"#E9C46A\", \"#264653\", \"#2A9D8F\"]\nformats = [\"pdf\", \"png\"]\nsize_mm = [30, 30]\ndpi = 50\n"
+           "[[magic_sheet]]\nname = \"ms\"\ncommon = \"common.png\"\nshares = [\"cover.png\"]\nsecrets = [\"secret.png\"]\n"
+           "mode = \"binary\"\noptimize = false\nprofile = \"tiny\"\ndots_per_subpixel = 1\n";
+}
+
+}  // namespace
+
+TEST_CASE("every report JSON carries the provenance its PDFs and PNGs carry", "[job][provenance]") {
+    test::TempDir dir;
+    test::write_file(dir.path / "leaf.svg", test::read_file(test::shared_dir() / "elements/twemoji/leaf.svg"));
+    std::filesystem::create_directories(dir.path / "output_profiles");
+    test::write_file(dir.path / "output_profiles/tiny.toml",
+                     "name = \"tiny\"\nmedia = \"transparency\"\npage_size_pt = [144, 126]\ndpi = 600\nmargin_pt = 36\n");
+    const auto image = [&](const char* name, int (*white)(int, int)) {
+        cv::Mat1b m(12, 16);
+        for (int y = 0; y < m.rows; ++y)
+            for (int x = 0; x < m.cols; ++x) m(y, x) = white(x, y) ? 255 : 0;
+        REQUIRE(cv::imwrite((dir.path / name).string(), m));
+    };
+    image("common.png", [](int x, int y) { return (x + y) % 2; });
+    image("cover.png", [](int x, int) { return int(x < 8); });
+    image("secret.png", [](int, int y) { return int(y < 6); });
+    const auto run = [&](const std::string& out, int seed) {
+        test::write_file(dir.path / "r.toml", reports_job(seed));
+        const auto r = test::tessera("run '" + (dir.path / "r.toml").string() + "' --quiet --out '" + (dir.path / out).string() + "'");
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        return dir.path / out;
+    };
+    struct Report {
+        const char *file, *section, *pdf, *png;
+    };
+    const Report reports[] = {{"t.report.json", "tile/t", "t-sheet.pdf", "t-sheet.png"},
+                              {"c.colorings.json", "coloring/c", "c-1.pdf", "c-overview.png"},
+                              {"ms.report.json", "magic_sheet/ms", "ms-common.pdf", "ms-stack1.png"}};
+    const auto a = run("a", 5), again = run("again", 5), reseeded = run("reseeded", 6);
+    const std::vector<std::string> files = test::list_files(a);
+    CHECK(test::list_files(again) == files);
+    for (const std::string& f : files) CHECK(test::read_file(again / f) == test::read_file(a / f));
+    for (const Report& r : reports) {
+        INFO(r.file);
+        const std::string record = report_provenance(a / r.file);
+        // The same values as the PDF's Info and XMP (pdfinfo) and the PNG's tEXt chunks.
+        const std::string info = test::run("pdfinfo '" + (a / r.pdf).string() + "'").out;
+        const std::string hash = hash_in(info);
+        CHECK(record == "provenance\nTessera " TESSERA_VERSION "\nr.toml\n" + std::string(r.section) + "\n5\n" + hash + "\n");
+        CHECK(info.find("Subject:         Tessera " TESSERA_VERSION "; job r.toml; section " + std::string(r.section) +
+                        "; seed 5; hash " + hash) != std::string::npos);
+        const std::string xmp = test::run("pdfinfo -meta '" + (a / r.pdf).string() + "'").out;
+        CHECK(xmp.find("<tessera:hash>" + hash + "</tessera:hash>") != std::string::npos);
+        CHECK(xmp.find("<tessera:section>" + std::string(r.section) + "</tessera:section>") != std::string::npos);
+        const std::string png = test::read_file(a / r.png);
+        CHECK(png.find(std::string("tessera:hash") + '\0' + hash) != std::string::npos);
+        CHECK(png.find(std::string("tessera:seed") + '\0' + "5") != std::string::npos);
+        // Another seed: another seed and hash, the rest the same.
+        const std::string other = report_provenance(reseeded / r.file);
+        const std::string other_hash = hash_in(test::run("pdfinfo '" + (reseeded / r.pdf).string() + "'").out);
+        CHECK(other_hash != hash);
+        CHECK(other == "provenance\nTessera " TESSERA_VERSION "\nr.toml\n" + std::string(r.section) + "\n6\n" + other_hash + "\n");
+    }
 }

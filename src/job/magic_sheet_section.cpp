@@ -98,7 +98,8 @@ std::string shifted_preview_name(const MagicSheetJob& job, std::size_t stack) {
     return job.name + "-stack" + std::to_string(stack) + "-shifted.png";
 }
 
-std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set, const Design& design) {
+std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set, const Design& design,
+                        const print::Provenance& provenance) {
     const evcs::MagicSheetReport& r = set.report;
     std::ostringstream o;
     o << "{\n  \"name\": " << json_string(job.name) << ",\n  \"mode\": \"" << name_of(evcs::kSheetModeNames, job.inputs.mode)
@@ -118,8 +119,9 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
          "(bilinear): MSSIM (Wang et al. 2004, 11x11 Gaussian window) and PSNR; colour sheets in luma\",\n"
       << "  \"alignment_protocol\": \"the share sheet moved against the common sheet by whole printer dots (x, y "
          "and diagonals, up to two subpixels), simulated on the printed bitmaps with clear film around them; the "
-         "light of each input pixel's cell of the stack (luma for colour) correlated with the secret; tolerance: the "
-         "largest shift keeping at least half the aligned cell correlation in all 8 directions\",\n"
+         "light of every dot of the stack (luma for colour) correlated with the secret scaled to the sheet "
+         "(bilinear); tolerance: the largest shift keeping at least half the aligned dot correlation in all 8 "
+         "directions\",\n"
       << "  \"sheets\": [\n";
     for (std::size_t k = 0; k < set.sheets.size(); ++k) {
         o << "    {\"sheet\": \"" << sheet_name(k)
@@ -134,7 +136,7 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
         const evcs::AlignmentFigures a = set.alignment[i].figures(design.layout.dots_per_subpixel);
         o << "    {\"stack\": \"stack" << i + 1 << "\", \"sheets\": [\"common\", \"share" << i + 1
           << "\"], \"secret_correlation\": " << json_number(r.stack_secret_correlation[i])
-          << ", \"cell_correlation\": " << json_number(a.aligned)
+          << ", \"dot_correlation\": " << json_number(a.aligned)
           << ", \"alignment_tolerance_mm\": " << json_number(a.tolerance_dots * mm)
           << ", \"alignment_tolerance_dots\": " << a.tolerance_dots << ", \"shifted_preview\": "
           << json_string(shifted_preview_name(job, i + 1)) << ",\n      \"shifts\": [";
@@ -152,7 +154,8 @@ std::string report_json(const MagicSheetJob& job, const evcs::MagicSheetSet& set
         o << ", \"with_optimization\": " << json_number(r.leakage_optimised)
           << ", \"bound\": " << json_number(evcs::OptimiseOptions{}.max_leakage) << ", \"guard_retries\": " << r.leakage_retries
           << ", \"guard_fell_back\": " << (r.leakage_fallback ? "true" : "false");
-    o << "}\n}\n";
+    JsonWriter made;  // the record as every report has it (print/provenance.hpp), last
+    o << "},\n  \"provenance\": " << print::provenance_json(made, provenance).str() << "\n}\n";
     return o.str();
 }
 
@@ -277,7 +280,7 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
             const int k = d.layout.dots_per_subpixel, t = set.alignment[i].tolerance_dots(k);
             return tessera::png_bytes(evcs::shifted_stack_preview(set.sheets[0], set.sheets[i + 1], t, t, k), png);
         });
-    tasks.emplace_back([&] { return report_json(job, set, d); });
+    tasks.emplace_back([&] { return report_json(job, set, d, context.provenance); });
     if (names.size() != tasks.size()) throw std::logic_error("magic sheet outputs out of step with their list");
     std::vector<std::string> files(tasks.size());
     parallel_for(static_cast<int>(tasks.size()), options.threads, [&](int t) { files[t] = tasks[t](); });

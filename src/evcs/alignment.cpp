@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace tessera::evcs {
@@ -26,9 +25,44 @@ std::pair<int, int> split_shift(int d, int k) {
     return {q, r};
 }
 
+// The share of a subpixel's dots that sees offset (q + a, q' + b) under a shift of remainders
+// (rx, ry) dots: k - r of every k dots per axis see q, the last r see q + 1.
+double area_weight(int a, int b, int rx, int ry, int k) {
+    return (a ? rx : k - rx) * static_cast<double>(b ? ry : k - ry) / (static_cast<double>(k) * k);
+}
+
 cv::Mat1b padded_clear(const cv::Mat1b& plane) {
     cv::Mat1b out;
     cv::copyMakeBorder(plane, out, kPad, kPad, kPad, kPad, cv::BORDER_CONSTANT, cv::Scalar(1));
+    return out;
+}
+
+// Source index and weight of the second tap of output i of a bilinear 2x upscale of n samples,
+// as cv::resize (INTER_LINEAR) places them: output i sits at (i + 0.5) / 2 - 0.5, taps clamped.
+void taps(int i, int n, int& first, int& second, float& weight) {
+    first = i / 2 - (i % 2 == 0);
+    second = first + 1;
+    weight = i % 2 == 0 ? 0.75f : 0.25f;
+    first = std::clamp(first, 0, n - 1);
+    second = std::clamp(second, 0, n - 1);
+}
+
+// Rows [y0, y1) of the secret scaled to the sheet's size (twice its own), bilinear: a band at a
+// time, the whole would be 16 bytes per input pixel.
+cv::Mat1f upscaled_rows(const cv::Mat1f& secret, int y0, int y1) {
+    cv::Mat1f out(y1 - y0, 2 * secret.cols);
+    for (int y = y0; y < y1; ++y) {
+        int a, b;
+        float wy;
+        taps(y, secret.rows, a, b, wy);
+        for (int x = 0; x < out.cols; ++x) {
+            int c, d;
+            float wx;
+            taps(x, secret.cols, c, d, wx);
+            out(y - y0, x) = (1 - wy) * ((1 - wx) * secret(a, c) + wx * secret(a, d)) +
+                             wy * ((1 - wx) * secret(b, c) + wx * secret(b, d));
+        }
+    }
     return out;
 }
 
@@ -45,17 +79,18 @@ StackAlignment::StackAlignment(const SheetPlanes& key, const SheetPlanes& pictur
         throw std::invalid_argument("stack alignment: sheets and secret do not match");
     const std::vector<double> weights = plane_weights(key.size());
     const int w = key[0].cols, h = key[0].rows;
-    cv::Mat1f tone;
-    cv::resize(secret, tone, key[0].size(), 0, 0, cv::INTER_LINEAR);
     std::vector<cv::Mat1b> padded;
     for (const cv::Mat1b& p : picture) padded.push_back(padded_clear(p));
     // The light of every whole-subpixel offset (u, v): picture(p - (u, v)) under key(p), a band
     // of rows at a time (36 offsets of the whole sheet as floats would be 576 bytes per input pixel).
     std::vector<double> sum(kSpan * kSpan, 0), squares(kSpan * kSpan, 0), with_secret(kSpan * kSpan, 0);
+    double tone_sum = 0, tone_squares = 0;
     cv::Mat1f light;
     for (int y0 = 0; y0 < h; y0 += kBandRows) {
         const int y1 = std::min(h, y0 + kBandRows);
-        const cv::Mat1f band_tone = tone.rowRange(y0, y1);
+        const cv::Mat1f band_tone = upscaled_rows(secret, y0, y1);
+        tone_sum += cv::sum(band_tone)[0];
+        tone_squares += band_tone.dot(band_tone);
         for (int v = kLo; v <= kHi; ++v)
             for (int u = kLo; u <= kHi; ++u) {
                 light = cv::Mat1f::zeros(y1 - y0, w);
@@ -75,8 +110,8 @@ StackAlignment::StackAlignment(const SheetPlanes& key, const SheetPlanes& pictur
             }
     }
     const double n = static_cast<double>(w) * h;
-    mean_secret_ = cv::mean(tone)[0];
-    var_secret_ = tone.dot(tone) / n - mean_secret_ * mean_secret_;
+    mean_secret_ = tone_sum / n;
+    var_secret_ = tone_squares / n - mean_secret_ * mean_secret_;
     for (std::size_t t = 0; t < sum.size(); ++t) {
         mean_.push_back(sum[t] / n);
         square_.push_back(squares[t] / n);
@@ -93,7 +128,7 @@ double StackAlignment::correlation(int dx, int dy, int k) const {
     double mean = 0, square = 0, with_secret = 0;
     for (int b = 0; b < 2; ++b)
         for (int a = 0; a < 2; ++a) {
-            const double wt = (a ? rx : k - rx) * static_cast<double>(b ? ry : k - ry) / (static_cast<double>(k) * k);
+            const double wt = area_weight(a, b, rx, ry, k);
             const int t = index(qx + a, qy + b);
             mean += wt * mean_[t];
             square += wt * square_[t];
@@ -138,8 +173,7 @@ Image shifted_stack_preview(const SheetPlanes& key, const SheetPlanes& picture, 
             cv::Mat1f l = cv::Mat1f::zeros(band_key.size());
             for (int b = 0; b < 2; ++b)
                 for (int a = 0; a < 2; ++a) {
-                    const double wt =
-                        (a ? rx : k - rx) * static_cast<double>(b ? ry : k - ry) / (static_cast<double>(k) * k);
+                    const double wt = area_weight(a, b, rx, ry, k);
                     if (wt == 0) continue;
                     const cv::Mat1b moved = pic(cv::Rect(kPad - qx - a, kPad - qy - b + y0, band_key.cols, rows));
                     cv::Mat1f both;

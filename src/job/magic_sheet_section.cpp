@@ -82,7 +82,10 @@ Design design(const MagicSheetJob& job, const evcs::MagicSheetSet& set) {
                         json_number(set_tolerance_mm(set, job.profile, needed)) + " mm there), which does not fit; " +
                         at_most + "; the largest input that fits at " + std::to_string(needed) + " is " +
                         std::to_string(max.width) + "x" + std::to_string(max.height) +
-                        " pixels (or lower alignment_mm, or set dots_per_subpixel)",
+                        " pixels (or lower alignment_mm, or set dots_per_subpixel" +
+                        (job.inputs.arrangement == evcs::Arrangement::plain
+                             ? std::string(", or arrangement = \"tolerant\", which needs about 0.6 times the dots)")
+                             : std::string(")")),
                     job.alignment_pos);
     }
     return {print::share_layout(job.profile, size, needed, job.alignment_pos), {}};

@@ -360,6 +360,8 @@ TEST_CASE("bad magic sheets give one positioned line, exit 2 and no output", "[j
         {"alignment_mm beyond the page", job_text("alignment_mm = 5\n", "color", ""), 14, "more than"},
         {"not fitting the page at the tolerance asked", job_text("alignment_mm = 0.15\n", "gray", ""), 14,
          "largest input that fits"},
+        {"not fitting, with the arrangement that would", job_text("alignment_mm = 0.15\n", "gray", ""), 14,
+         "or arrangement = \"tolerant\""},
         {"too few secrets", with(job_text(), "\"secret1.png\", \"secret2.png\"", "\"secret1.png\""), 9,
          "one secret per share"},
         {"unknown mode", with(job_text(), "\"color\"", "\"sepia\""), 10, "expected one of"},
@@ -387,6 +389,20 @@ TEST_CASE("bad magic sheets give one positioned line, exit 2 and no output", "[j
         CHECK(r.err.find(c.word) != std::string::npos);
         CHECK(test::list_files(dir.path) == before);
     }
+    // The arrangement the refusal names needs about 0.6 times the dots per subpixel.
+    auto needed = [&](const std::string& text) {
+        test::write_file(job, text);
+        const auto r = test::tessera("run '" + job.string() + "' --quiet");
+        INFO("stderr: " << r.err);
+        std::smatch m;
+        REQUIRE(std::regex_search(r.err, m, std::regex("needs ([0-9]+) dots per subpixel")));
+        return std::stoi(m[1]);
+    };
+    std::string tolerant = job_text("alignment_mm = 0.15\narrangement = \"tolerant\"\n", "gray", "");
+    tolerant.replace(tolerant.find("optimize = true"), 15, "optimize = false");
+    const int plain = needed(job_text("alignment_mm = 0.15\n", "gray", "")), widened = needed(tolerant);
+    INFO("plain " << plain << ", tolerant " << widened << " dots per subpixel");
+    CHECK(10 * widened <= 7 * plain);
 }
 
 TEST_CASE("every sheet and copy of a set carries the same registration strip and zone plate", "[job][magic_sheet]") {

@@ -88,7 +88,8 @@ void on_flush(png_structp) {}
 // Returns false on a libpng error; an exception from rows.fill is passed on.
 // Everything with a destructor lives in the caller: libpng's errors longjmp out of here.
 bool encode(Sink& sink, const PngRows& r, const PngOptions& options, std::vector<std::uint8_t>& band,
-            std::vector<png_bytep>& rows, const std::vector<png_text>& text, Failure& failure) {
+            std::vector<png_bytep>& rows, const std::vector<png_text>& text, const std::vector<png_color>& plte,
+            Failure& failure) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, on_error, on_warning);
     if (!png) return false;
     png_infop info = png_create_info_struct(png);
@@ -98,14 +99,19 @@ bool encode(Sink& sink, const PngRows& r, const PngOptions& options, std::vector
     }
     png_set_write_fn(png, &sink, on_write, on_flush);
     static const int kType[] = {0, PNG_COLOR_TYPE_GRAY, 0, PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGBA};
-    png_set_IHDR(png, info, png_uint_32(r.width), png_uint_32(r.height), 8, kType[r.channels], PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    const std::size_t colours = options.palette.size();
+    const int depth = colours == 0 ? 8 : colours <= 2 ? 1 : colours <= 4 ? 2 : colours <= 16 ? 4 : 8;
+    png_set_IHDR(png, info, png_uint_32(r.width), png_uint_32(r.height), depth,
+                 colours ? PNG_COLOR_TYPE_PALETTE : kType[r.channels], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    if (colours) png_set_PLTE(png, info, const_cast<png_color*>(plte.data()), static_cast<int>(colours));
     if (options.dpi > 0) {
         const auto ppm = png_uint_32(std::lround(options.dpi / 0.0254));
         png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
     }
     if (!text.empty()) png_set_text(png, info, text.data(), static_cast<int>(text.size()));
     png_write_info(png, info);
+    if (depth < 8) png_set_packing(png);  // one index a byte in, packed by libpng
     for (long y0 = 0; y0 < r.height; y0 += r.band_rows) {
         const long n = std::min(r.band_rows, r.height - y0);
         try {
@@ -124,6 +130,8 @@ bool encode(Sink& sink, const PngRows& r, const PngOptions& options, std::vector
 void encode(Sink& sink, const PngRows& r, const PngOptions& options) {
     if (r.width < 1 || r.height < 1 || r.band_rows < 1 || !(r.channels == 1 || r.channels == 3 || r.channels == 4))
         throw std::invalid_argument("PNG writer: bad image geometry");
+    if (options.palette.size() > 256 || (!options.palette.empty() && r.channels != 1))
+        throw std::invalid_argument("PNG writer: a palette needs one channel of indices and at most 256 colours");
     const long step = std::min(r.band_rows, r.height);
     std::vector<std::uint8_t> band(static_cast<std::size_t>(step * r.width * r.channels));
     std::vector<png_bytep> rows(static_cast<std::size_t>(step));
@@ -134,8 +142,10 @@ void encode(Sink& sink, const PngRows& r, const PngOptions& options) {
         text[i].key = const_cast<char*>(options.text[i].first.c_str());
         text[i].text = const_cast<char*>(options.text[i].second.c_str());
     }
+    std::vector<png_color> plte(options.palette.size());
+    for (std::size_t i = 0; i < plte.size(); ++i) plte[i] = {options.palette[i][0], options.palette[i][1], options.palette[i][2]};
     Failure failure;
-    if (!encode(sink, r, options, band, rows, text, failure))
+    if (!encode(sink, r, options, band, rows, text, plte, failure))
         throw std::runtime_error(std::string("libpng failed writing a PNG: ") + failure.message);
 }
 

@@ -2,9 +2,10 @@
 // Reading: any PNG (grey, RGB, palette; 1 to 16 bit; with or without alpha or tRNS) comes back
 // as 8-bit sRGB RGBA. A gAMA chunk other than sRGB's is honoured; a file without gAMA/sRGB is
 // taken as sRGB whatever its bit depth (libpng's simplified API takes a 16-bit one as linear
-// light, which lightens mid-grey 112 to 175). Writing: 8-bit grey, RGB or RGBA, the resolution
+// light, which lightens mid-grey 112 to 175). Writing: 8-bit grey, RGB, RGBA or indexed, the resolution
 // in a pHYs chunk, no time stamp or other varying chunk, so equal pixels give equal bytes.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -29,6 +30,9 @@ Image decode_png(std::string_view bytes, const std::string& name, const SourcePo
 struct PngOptions {
     double dpi = 0;  // > 0: written as pHYs (whole pixels per metre: 300 dpi reads back as 299.9994)
     std::vector<std::pair<std::string, std::string>> text;  // tEXt chunks (keyword, Latin-1 text)
+    // Not empty (at most 256 colours): the image is one channel of indices into it, written as
+    // an indexed PNG at the fewest bits per pixel that hold them (1, 2, 4 or 8).
+    std::vector<std::array<std::uint8_t, 3>> palette;
 };
 
 // Rows produced on demand so that rasters too big for memory stream through: fill(y0, rows,

@@ -238,12 +238,33 @@ SheetPlanes stacked(const SheetPlanes& key, const SheetPlanes& picture) {
     return stack;
 }
 
+Image preview_indices(const SheetPlanes& sheet, const SheetPlanes* over) {
+    Image out(sheet[0].cols, sheet[0].rows, 1);
+    for (std::size_t c = 0; c < sheet.size(); ++c)
+        for (int y = 0; y < out.height; ++y) {
+            const std::uint8_t* s = sheet[c][y];
+            const std::uint8_t* o = over ? (*over)[c][y] : nullptr;
+            std::uint8_t* row = out.at(0, y);
+            for (int x = 0; x < out.width; ++x)
+                row[x] |= static_cast<std::uint8_t>(((o ? s[x] & o[x] : s[x]) & 1) << c);
+        }
+    return out;
+}
+
+std::vector<std::array<std::uint8_t, 3>> preview_palette(std::size_t planes) {
+    std::vector<std::array<std::uint8_t, 3>> palette(std::size_t(1) << planes);
+    for (std::size_t i = 0; i < palette.size(); ++i)
+        for (std::size_t ch = 0; ch < 3; ++ch)  // no cyan ink leaves red light, and so on
+            palette[i][ch] = (i >> (planes == 1 ? 0 : ch)) & 1 ? 255 : 0;
+    return palette;
+}
+
 Image preview_image(const SheetPlanes& sheet) {
-    Image out(sheet[0].cols, sheet[0].rows, 3);
-    for (int y = 0; y < out.height; ++y)
-        for (int x = 0; x < out.width; ++x)
-            for (int c = 0; c < 3; ++c)  // no cyan ink leaves red light, and so on
-                out.at(x, y)[c] = sheet[sheet.size() == 1 ? 0 : c](y, x) ? 255 : 0;
+    const Image indices = preview_indices(sheet);
+    const auto palette = preview_palette(sheet.size());
+    Image out(indices.width, indices.height, 3);
+    for (std::size_t i = 0; i < indices.pixels.size(); ++i)
+        std::copy_n(palette[indices.pixels[i]].data(), 3, &out.pixels[3 * i]);
     return out;
 }
 

@@ -3,6 +3,8 @@
 // halftoned and encoded separately, §5.3.4), optional optimisation, and the quality figures
 // of thesis Tables 5.2 / 5.3.
 #pragma once
+#include <array>
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -70,8 +72,14 @@ MagicSheetSet make_magic_sheets(const MagicSheetInputs& in, bool optimise, const
 // a set keeps no stacks, each would be another sheet in memory.
 SheetPlanes stacked(const SheetPlanes& key, const SheetPlanes& picture);
 
-// A sheet as an 8-bit sRGB preview image (RGB): ink is black (K), or the cyan, magenta,
-// yellow primaries.
+// A sheet, or with `over` the stack of `over` laid on it (made as it goes: no stack is kept), as
+// palette indices, one pixel per subpixel: bit c is set where plane c lets light through.
+// Written as an indexed PNG (PngOptions::palette) it is a third (colour) to a 24th (grey) of
+// the RGB data to compress, most of a large set's run time otherwise.
+Image preview_indices(const SheetPlanes& sheet, const SheetPlanes* over = nullptr);
+// The sRGB colour of each index: ink is black (K), or the cyan, magenta, yellow primaries.
+std::vector<std::array<std::uint8_t, 3>> preview_palette(std::size_t planes);
+// A sheet as an 8-bit sRGB preview image (RGB): preview_indices through preview_palette.
 Image preview_image(const SheetPlanes& sheet);
 
 }  // namespace tessera::evcs

@@ -160,7 +160,7 @@ void write_coloring(const ColoringJob& job, const std::vector<Rgb>& colors, prin
             break;
         }
         case print::TileFormat::Png:
-            write_png(path, raster(), PngOptions{job.dpi, provenance.fields()});
+            write_png(path, raster(), PngOptions{job.dpi, provenance.fields(), {}});
             break;
         case print::TileFormat::Tiff: {
             const Image im = raster();
@@ -271,7 +271,7 @@ void run_coloring(const ColoringJob& job, const Context& context) {
         shown.push_back({static_cast<int>(r + 1), rankings[r].score, colors});
     }
     write_png(context.output(job.name, "-overview.png"), coloring::coloring_overview(job.tmpl, shown),
-              PngOptions{0, context.provenance.fields()});
+              PngOptions{0, context.provenance.fields(), {}});
     write_file_atomic(context.output(job.name, ".colorings.json"), colorings_json(job, used, rankings, context.provenance));
 }
 

@@ -262,7 +262,8 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
     // images for film, with no output intent to declare), the PNGs' tEXt chunks.
     print::PrintSettings finish;
     finish.provenance = context.provenance;
-    const PngOptions png{0, context.provenance.fields()};
+    const PngOptions png{0, context.provenance.fields(), {}};
+    const PngOptions indexed{0, png.text, evcs::preview_palette(set.sheets[0].size())};
     const std::vector<std::string> names = magic_sheet_outputs(job);
     for (std::size_t k = 0; k < set.sheets.size(); ++k) {
         tasks.emplace_back([&, k] {
@@ -270,14 +271,14 @@ void run_magic_sheet(const MagicSheetJob& job, const Context& context) {
                                                       job.copies),
                                      finish, {sheet_name(k), {}, {}});
         });
-        tasks.emplace_back([&, k] { return tessera::png_bytes(evcs::preview_image(set.sheets[k]), png); });
+        tasks.emplace_back([&, k] { return tessera::png_bytes(evcs::preview_indices(set.sheets[k]), indexed); });
     }
-    // Each stack (the set keeps none: shifted by nothing, a band at a time), then again with the
+    // Each stack (the set keeps none: made as its preview goes), then again with the
     // share sheet moved diagonally by its tolerance.
     const std::size_t stacks = set.alignment.size();
     for (std::size_t i = 0; i < stacks; ++i)
         tasks.emplace_back([&, i] {
-            return tessera::png_bytes(evcs::shifted_stack_preview(set.sheets[0], set.sheets[i + 1], 0, 0, 1), png);
+            return tessera::png_bytes(evcs::preview_indices(set.sheets[0], &set.sheets[i + 1]), indexed);
         });
     for (std::size_t i = 0; i < stacks; ++i)
         tasks.emplace_back([&, i] {

@@ -45,7 +45,7 @@ void write_flow_png(const std::filesystem::path& path, const sampler::FlowField&
                 cairo_stroke(cr.get());
             }
     }
-    write_png(path, rgb_image(surface.get()), PngOptions{0, provenance.fields()});
+    write_png(path, rgb_image(surface.get()), PngOptions{0, provenance.fields(), {}});
 }
 
 }  // namespace tessera::print

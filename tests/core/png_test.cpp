@@ -145,6 +145,36 @@ TEST_CASE("written PNGs read back exactly, carry the dpi and no varying chunk", 
     }
 }
 
+TEST_CASE("indexed PNGs are written at the fewest bits per pixel and read back as their colours", "[core][png]") {
+    for (const std::size_t colours : {2u, 3u, 8u, 16u, 17u, 256u}) {
+        INFO(colours << " colours");
+        PngOptions options;
+        for (std::size_t i = 0; i < colours; ++i)
+            options.palette.push_back({std::uint8_t(i), std::uint8_t(255 - i), std::uint8_t(i * 7)});
+        Image im(13, 3, 1);  // 13: rows that end inside a byte at 1, 2 and 4 bits
+        for (std::size_t i = 0; i < im.pixels.size(); ++i) im.pixels[i] = std::uint8_t((i * 5) % colours);
+        const std::string bytes = png_bytes(im, options);
+        // IHDR: bit depth at byte 24, colour type (3: indexed) at byte 25.
+        const int depth = colours <= 2 ? 1 : colours <= 4 ? 2 : colours <= 16 ? 4 : 8;
+        CHECK(int(std::uint8_t(bytes[24])) == depth);
+        CHECK(int(std::uint8_t(bytes[25])) == 3);
+        const Image back = decode_png(bytes, "indexed.png");
+        for (std::size_t i = 0; i < im.pixels.size(); ++i) {
+            const auto& want = options.palette[im.pixels[i]];
+            CHECK(back.pixels[4 * i] == want[0]);
+            CHECK(back.pixels[4 * i + 1] == want[1]);
+            CHECK(back.pixels[4 * i + 2] == want[2]);
+            CHECK(back.pixels[4 * i + 3] == 255);
+        }
+    }
+    PngOptions too_many;
+    too_many.palette.resize(257);
+    CHECK_THROWS_AS(png_bytes(Image(2, 2, 1), too_many), std::invalid_argument);
+    PngOptions two;
+    two.palette.resize(2);
+    CHECK_THROWS_AS(png_bytes(Image(2, 2, 3), two), std::invalid_argument);
+}
+
 TEST_CASE("bad PNGs are refused with one clear error naming the file", "[core][png]") {
     test::TempDir dir;
     test::write_file(dir.path / "text.png", "hello, not a png");

@@ -96,6 +96,12 @@ TEST_CASE("a shifted stack preview unshifted is the stack preview", "[evcs][alig
     const MagicSheetInputs in = test::small_set(SheetMode::color, {20, 16});
     const MagicSheetSet set = make_magic_sheets(in, false, {}, tessera::Rng(2));
     CHECK(shifted_stack_preview(set.sheets[0], set.sheets[2], 0, 0, 3).pixels == preview_image(stacked(set.sheets[0], set.sheets[2])).pixels);
+    // The indexed stack preview (made without a stack) is the stack's colours.
+    const tessera::Image indices = preview_indices(set.sheets[0], &set.sheets[2]);
+    const auto palette = preview_palette(3);
+    const tessera::Image rgb = preview_image(stacked(set.sheets[0], set.sheets[2]));
+    for (std::size_t i = 0; i < indices.pixels.size(); ++i)
+        for (int c = 0; c < 3; ++c) CHECK(palette[indices.pixels[i]][c] == rgb.pixels[3 * i + c]);
     // Moved by a whole subpixel, it is the AND with the picture one subpixel over.
     SheetPlanes expected;
     for (std::size_t c = 0; c < 3; ++c) {

@@ -294,7 +294,7 @@ int analyze_command(const Args& args) {
     po::options_description desc("Options");
     std::vector<std::string> files;
     std::string out_dir, size, repeat, warp_text;
-    desc.add_options()("samples", po::value(&files)->required(),
+    desc.add_options()("samples", po::value(&files),
                        "samples CSVs (x_mm,y_mm,class,angle_deg,a_mm,b_mm), runs of one tile")(
         "size", po::value(&size),
         "W,H: the tile in mm (default: from the CSV's '# repeat=' line, else the points' bounding box, no wrap)")(
@@ -312,6 +312,7 @@ int analyze_command(const Args& args) {
                        "tessera analyze SAMPLES.csv... [--size W,H] [--repeat KIND] [--warp auto|SX,SY] [--out DIR] [--json]",
                        desc, pos, vm))
         return 0;
+    if (files.empty()) throw Error("tessera analyze: no samples file given (see --help)");
 
     std::vector<Run> runs;
     for (const std::string& f : files) runs.push_back(read_run(f, vm, size, repeat));

@@ -77,9 +77,24 @@ void rename_onto(const fs::path& temp, const fs::path& target) {
         throw std::runtime_error("cannot rename " + temp.string() + " to " + target.string() + ": " + std::strerror(errno));
 }
 
+// A folder at the target, or a file where one of its folders goes, is a bad output path given
+// by the user (exit 2), found before anything is written, not an internal failure.
+void check_output_path(const fs::path& target) {
+    std::error_code ec;
+    if (fs::is_directory(target, ec)) throw Error("is a folder, not a file", {target.string()});
+    for (fs::path p = target.parent_path(); !p.empty(); p = p.parent_path()) {
+        if (fs::exists(p, ec)) {
+            if (!fs::is_directory(p, ec)) throw Error("is a file, not a folder", {p.string()});
+            break;
+        }
+        if (p == p.parent_path()) break;
+    }
+}
+
 }  // namespace
 
 AtomicOutput::AtomicOutput(fs::path target) : target_(std::move(target)) {
+    check_output_path(target_);
     if (target_.has_parent_path()) fs::create_directories(target_.parent_path());
     static std::atomic<unsigned> counter{0};
     temp_ = target_;

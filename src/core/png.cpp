@@ -1,9 +1,11 @@
 #include "core/png.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <png.h>
 #include <stdexcept>
@@ -74,6 +76,8 @@ bool read_rows(png_structp png, png_bytepp rows) {
 struct Sink {
     std::FILE* file = nullptr;  // or
     std::string* bytes = nullptr;
+    std::string name;           // of the file, for messages
+    int error = 0;              // errno of a failed write
 };
 
 void on_write(png_structp png, png_bytep data, png_size_t n) {
@@ -81,7 +85,7 @@ void on_write(png_structp png, png_bytep data, png_size_t n) {
     if (sink->bytes)
         sink->bytes->append(reinterpret_cast<const char*>(data), n);
     else if (std::fwrite(data, 1, n, sink->file) != n)
-        png_error(png, "write failed");
+        sink->error = errno, png_error(png, "write failed");
 }
 void on_flush(png_structp) {}
 
@@ -136,7 +140,8 @@ void encode(Sink& sink, const PngRows& r, const PngOptions& options) {
     }
     Failure failure;
     if (!encode(sink, r, options, band, rows, text, failure))
-        throw std::runtime_error(std::string("libpng failed writing a PNG: ") + failure.message);
+        throw std::runtime_error(sink.error ? "cannot write " + sink.name + ": " + std::strerror(sink.error)
+                                            : std::string("libpng failed writing a PNG: ") + failure.message);
 }
 
 // Copied to the encoder 64 rows at a time: libpng compresses row by row, and a copy of the
@@ -216,7 +221,7 @@ Image decode_png(std::string_view bytes, const std::string& name, const SourcePo
 
 std::string png_bytes(const Image& image, const PngOptions& options) {
     std::string bytes;
-    Sink sink{nullptr, &bytes};
+    Sink sink{nullptr, &bytes, "", 0};
     encode(sink, rows_of(image), options);
     return bytes;
 }
@@ -230,9 +235,10 @@ void write_png(const std::filesystem::path& path, const PngRows& rows, const Png
     {
         File f(std::fopen(out.temp().c_str(), "wb"));
         if (!f) throw std::runtime_error("cannot write " + out.temp().string());
-        Sink sink{f.get(), nullptr};
+        Sink sink{f.get(), nullptr, out.temp().string(), 0};
         encode(sink, rows, options);
-        if (std::fclose(f.release()) != 0) throw std::runtime_error("cannot write " + out.temp().string());
+        if (std::fclose(f.release()) != 0)
+            throw std::runtime_error("cannot write " + out.temp().string() + ": " + std::strerror(errno));
     }
     out.commit();
 }

@@ -119,7 +119,7 @@ Job parse_job(const fs::path& file, const toml::table& root, const RunOptions& o
         for (const auto& f : job.sections.back().outputs) outputs.emplace_back(f, t.pos("name"));
     }
     top.finish();
-    if (job.sections.empty()) throw Error("job has no sections: add " + supported, {file.string()});
+    if (job.sections.empty()) throw Error("job has no sections: add " + supported, top.pos());
 
     job.context.output_dir = options.out_dir ? *options.out_dir : file.parent_path() / output_dir;
     check_no_input_overwritten(job.context.output_dir, outputs, top.inputs(), file);

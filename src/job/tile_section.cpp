@@ -129,8 +129,8 @@ void parse_flow(TableReader& f, TileJob& tile) {
 
 // [tile.density]: map = "map.png" (grey, stretched over the tile, wrapping; black densest),
 // range = [densest, sparsest] spacing factors (default [1, 3]), class = k (default: every
-// class). Returns the class, if one is named.
-std::optional<std::int64_t> parse_density(TableReader& d, TileJob& tile) {
+// class of the `classes` the tile has). Returns the class, if one is named.
+std::optional<std::int64_t> parse_density(TableReader& d, TileJob& tile, std::size_t classes) {
     const auto file = d.input_file("map");
     d.require(file.has_value(), "map", "is required (a grey PNG)");
     const auto range = d.numbers("range", 2).value_or(std::vector<double>{1, 3});
@@ -138,6 +138,7 @@ std::optional<std::int64_t> parse_density(TableReader& d, TileJob& tile) {
               "must be [densest, sparsest] spacing factors with 0.5 <= densest <= sparsest <= 10");
     const auto cls = d.integer("class");
     d.require(!cls || *cls >= 0, "class", "must be a class index from 0");
+    d.require(!cls || !classes || *cls < static_cast<std::int64_t>(classes), "class", "names no [[tile.class]] (0-based)");
     d.finish();
     const Image img = read_png(*file, d.pos("map"));
     std::vector<float> grey(static_cast<std::size_t>(img.width) * img.height);
@@ -222,8 +223,9 @@ TileJob parse_tile(TableReader& t, const std::string& name) {
         tile.spec.background = t.colour("background").value_or(Rgb{1, 1, 1});
     }
     if (auto flow = t.table("flow")) parse_flow(*flow, tile);
+    auto classes = t.tables("class");
     std::optional<std::int64_t> density_class;
-    if (auto density = t.table("density")) density_class = parse_density(*density, tile);
+    if (auto density = t.table("density")) density_class = parse_density(*density, tile, classes.size());
 
     // fill < 1: fewer elements, as evenly spread: every exclusion zone grows by 1 / sqrt(fill),
     // so about fill times the maximal count fits.
@@ -231,13 +233,10 @@ TileJob parse_tile(TableReader& t, const std::string& name) {
     t.require(fill >= 0.01 && fill <= 1, "fill", "must be between 0.01 and 1 (1: as full as the spacing allows)");
     const auto spread = t.choice("spread", {"poisson", "relaxed"}).value_or("poisson");
     if (spread == "relaxed") tile.relax_rounds = kRelaxRounds;
-    auto classes = t.tables("class");
     t.require(!classes.empty(), "class", "is missing: a tile needs at least one [[tile.class]]");
     t.finish();
     for (auto& c : classes) parse_class(c, tile, 1 / std::sqrt(fill));
     if (tile.density) {
-        t.require(!density_class || *density_class < static_cast<std::int64_t>(tile.params.size()), "density",
-                  "'class' names no [[tile.class]] (0-based)");
         for (std::size_t i = 0; i < tile.params.size(); ++i)
             tile.params[i].follows_density = !density_class || static_cast<std::int64_t>(i) == *density_class;
     }

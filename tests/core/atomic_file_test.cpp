@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
 #include "support.hpp"
 
 using namespace tessera;
@@ -75,4 +76,23 @@ TEST_CASE("temporaries of named files only are removed when names are given", "[
     test::write_file(dir.path / "b.pdf.tessera-tmp-4242-0", "another task's, still writing");
     CHECK(remove_stale_temporaries(dir.path, {"a.pdf", "a.png", "c.svg"}) == 2);
     CHECK(test::list_files(dir.path) == std::vector<std::string>{"b.pdf.tessera-tmp-4242-0"});
+}
+
+TEST_CASE("a folder at the target, or a file where its folder goes, is bad input and nothing is written", "[core][atomic]") {
+    test::TempDir dir;
+    std::filesystem::create_directories(dir.path / "folder");
+    test::write_file(dir.path / "file", "x");
+    const auto before = test::list_files(dir.path);
+    for (const auto& [target, named] : {std::pair{dir.path / "folder", dir.path / "folder"},
+                                        std::pair{dir.path / "file" / "a.png", dir.path / "file"},
+                                        std::pair{dir.path / "file" / "deeper" / "a.png", dir.path / "file"}}) {
+        INFO(target);
+        try {
+            write_file_atomic(target, "bytes");
+            FAIL("written");
+        } catch (const Error& e) {
+            CHECK(e.pos().file == named.string());
+        }
+    }
+    CHECK(test::list_files(dir.path) == before);
 }

@@ -38,6 +38,7 @@ TEST_CASE("bad job files give one positioned line, exit 2 and no output", "[job]
                                              "<circle cx='5' cy='5' r='4' opacity='0'/></svg>");
     test::write_file(dir.path / "fake.png", "GIF89a, named .png");
     std::filesystem::copy_file(leaf(), dir.path / "own.svg");
+    std::filesystem::copy_file(test::shared_dir() / "images/moon.png", dir.path / "map.png");
     const std::string camera = (test::shared_dir() / "images/camera.png").string();
     const std::string moon = (test::shared_dir() / "images/moon.png").string();
     const std::vector<Case> cases = {
@@ -64,6 +65,7 @@ TEST_CASE("bad job files give one positioned line, exit 2 and no output", "[job]
         {"flow class without strokes", good_tile("", "orientation = \"flow\"\n"), 14, "[tile.flow]"},
         {"range over 360 degrees", good_tile("", "orientation = \"range\"\nrange_deg = 400\n"), 15, "between 0 and 360"},
         {"density map not a PNG", good_tile("[tile.density]\nmap = \"bad.svg\"\n"), 11, "PNG"},
+        {"density class beyond the classes", good_tile("[tile.density]\nmap = \"map.png\"\nclass = 1\n"), 12, "names no [[tile.class]]"},
         {"density map named .png, not a PNG", good_tile("[tile.density]\nmap = \"fake.png\"\n"), 11, "not a PNG"},
         {"auto proxy of an SVG that paints nothing", replaced(good_tile("", "proxy = \"auto\"\n"), leaf(), "none.svg"), 12, "paints nothing"},
         {"auto proxy of a fully transparent SVG", replaced(good_tile("", "proxy = \"auto\"\n"), leaf(), "clear.svg"), 12, "paints nothing"},

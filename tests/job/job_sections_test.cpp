@@ -51,6 +51,12 @@ TEST_CASE("missing sections are refused, naming the supported kinds", "[job][sec
     test::TempDir dir;
     const auto file = dir.path / "job.toml";
     test::write_file(file, "version = 1\n");
-    CHECK_THROWS_WITH(tessera::job::parse_job(file, {}),
-                      Catch::Contains("job has no sections: add a [[tile]] or a [[coloring]] or a [[magic_sheet]]"));
+    try {
+        tessera::job::parse_job(file, {});
+        FAIL("a job without sections was accepted");
+    } catch (const tessera::Error& e) {
+        CHECK_THAT(e.message(), Catch::Contains("job has no sections: add a [[tile]] or a [[coloring]] or a [[magic_sheet]]"));
+        CHECK(e.pos().line == 1);  // FILE:1:1:, as every other job error has a line and column
+        CHECK(e.pos().column == 1);
+    }
 }

@@ -36,10 +36,10 @@ int palette_rate(const Args& args) {
         if (!out.empty()) require_output_folder(out);
         const auto rows = read_palette_csv(csv, false);
         const Model m = load_model_option(model_path);
+        // --out always gets the CSV; --json prints the object on stdout, with or without --out.
         JsonWriter w;
-        std::string text;
-        if (json) w.begin_object().key("n").integer(static_cast<long long>(rows.size())).key("ratings").begin_array();
-        else text = "line,colors,rating\n";
+        std::string text = "line,colors,rating\n";
+        w.begin_object().key("n").integer(static_cast<long long>(rows.size())).key("ratings").begin_array();
         // Rated in blocks on threads, printed in order: the output does not depend on --jobs.
         std::vector<double> ratings(rows.size());
         constexpr size_t kBlock = 4096;
@@ -51,19 +51,16 @@ int palette_rate(const Args& args) {
         for (size_t k = 0; k < rows.size(); ++k) {
             const auto& row = rows[k];
             const double r = ratings[k];
-            if (json) {
-                w.begin_object().key("line").integer(row.line).key("rating").number(r).key("colors");
-                json_colors(w, row.palette);
-                w.end_object();
-            } else {
-                (text += std::to_string(row.line)) += ',';
-                for (int i = 0; i < row.palette.size; ++i) (text += i ? " " : "") += to_hex(row.palette[i]);
-                ((text += ',') += json_number(r)) += '\n';
-            }
+            w.begin_object().key("line").integer(row.line).key("rating").number(r).key("colors");
+            json_colors(w, row.palette);
+            w.end_object();
+            (text += std::to_string(row.line)) += ',';
+            for (int i = 0; i < row.palette.size; ++i) (text += i ? " " : "") += to_hex(row.palette[i]);
+            ((text += ',') += json_number(r)) += '\n';
         }
-        if (json) text = w.end_array().end_object().str() + "\n";
-        if (out.empty()) std::cout << text;
-        else write_file_atomic(out, text);
+        if (!out.empty()) write_file_atomic(out, text);
+        if (json) std::cout << w.end_array().end_object().str() << "\n";
+        else if (out.empty()) std::cout << text;
         return 0;
     }
     const Palette p = palette_option(palette_text);

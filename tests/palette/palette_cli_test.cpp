@@ -103,6 +103,11 @@ TEST_CASE("palette rate --csv rates every row; --json is one object", "[palette]
     const auto out = dir.path / "ratings.csv";
     REQUIRE(test::tessera("palette rate --csv '" + csv.string() + "' --out '" + out.string() + "'").exit_code == 0);
     CHECK(test::read_file(out).rfind("line,colors,rating\n2,#1E8921 #1646AE #EACA08,", 0) == 0);
+    // With --json too, the file is still the CSV and the JSON object goes to stdout (the --json contract).
+    const auto both = test::tessera("palette rate --csv '" + csv.string() + "' --out '" + out.string() + "' --json");
+    REQUIRE(both.exit_code == 0);
+    CHECK(both.out == r.out);
+    CHECK(test::read_file(out).rfind("line,colors,rating\n2,#1E8921 #1646AE #EACA08,", 0) == 0);
 
     // Rows are rated in blocks on threads; the output does not depend on how many.
     const auto big = mturk_head(dir.path / "big.csv", 5000);

@@ -343,11 +343,17 @@ int analyze_command(const Args& args) {
 
     std::vector<Figures> figures;
     if (!out_dir.empty()) {
-        // Every picture is made before the first is written, so a failure leaves none.
+        // Every picture is made before the first is written, and they are committed as a set,
+        // so a failure leaves none.
         figures = make_figures(out_dir, fs::path(files[0]).stem().string(), spectra);
+        std::vector<fs::path> targets;
+        for (const Figures& f : figures)
+            if (!f.radial_png.empty()) targets.push_back(f.spectrum_png), targets.push_back(f.radial_png);
+        OutputSet set(targets);
         for (const Figures& f : figures)
             if (!f.radial_png.empty())
                 write_file_atomic(f.spectrum_png, f.spectrum_bytes), write_file_atomic(f.radial_png, f.radial_bytes);
+        set.commit();
     }
     if (vm.count("json"))
         std::cout << to_json(runs, analyses, warp, spectra, figures);

@@ -99,3 +99,16 @@ TEST_CASE("a write that fails is an internal failure naming the file and why, an
     CHECK(r.err.find(": File too large") != std::string::npos);
     CHECK(test::list_files(dir.path).empty());
 }
+
+TEST_CASE("analyze --out writes its pictures as a set: one that cannot be written leaves none of them", "[cli][errors]") {
+    test::TempDir dir;
+    const fs::path samples = dir.path / "s.csv", out = dir.path / "plots";
+    test::write_file(samples, "# repeat=straight size_mm=10,10\nx_mm,y_mm,class,angle_deg,a_mm,b_mm\n1,2,0,0,1,1\n6,7,0,0,1,1\n");
+    fs::create_directories(out / "s.radial.png");  // the second picture's name, taken by a folder
+    const auto r = test::tessera("analyze " + quote(samples) + " --out " + quote(out));
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind((out / "s.radial.png").string() + ": is a folder", 0) == 0);
+    CHECK(!fs::exists(out / "s.spectrum.png"));
+    CHECK(test::list_files(out).empty());
+}

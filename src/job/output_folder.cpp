@@ -59,6 +59,17 @@ void write_holder(int fd) {
     }
 }
 
+// The name is the holder's only while it holds the lock: cleared before the flock is released,
+// so the record a finished run leaves is the same in every folder (outputs compare byte for
+// byte, .tessera included). A killed run leaves its name; the kernel releases its flock.
+void release(int fd, bool named) {
+    if (fd < 0) return;
+    if (named && ::ftruncate(fd, 0) != 0) {
+        // a stale name is only shown to a later run that finds the lock held
+    }
+    ::close(fd);
+}
+
 }  // namespace
 
 OutputFolderLock::OutputFolderLock(const fs::path& folder, bool shared) {
@@ -77,11 +88,10 @@ OutputFolderLock::OutputFolderLock(const fs::path& folder, bool shared) {
     // Temporaries of killed runs go first: the holder's name in the lock says this run has started.
     removed_ = remove_stale_temporaries(folder) + remove_stale_temporaries(record);
     write_holder(fd_);
+    named_ = true;
 }
 
-OutputFolderLock::~OutputFolderLock() {
-    if (fd_ >= 0) ::close(fd_);  // releases the flock
-}
+OutputFolderLock::~OutputFolderLock() { release(fd_, named_); }
 
 SectionLock::SectionLock(const fs::path& folder, const std::string& name, const std::vector<std::string>& outputs) {
     const fs::path locks = folder / ".tessera" / "sections";
@@ -96,8 +106,6 @@ SectionLock::SectionLock(const fs::path& folder, const std::string& name, const 
     removed_ = remove_stale_temporaries(folder, outputs);
 }
 
-SectionLock::~SectionLock() {
-    if (fd_ >= 0) ::close(fd_);
-}
+SectionLock::~SectionLock() { release(fd_, true); }
 
 }  // namespace tessera::job

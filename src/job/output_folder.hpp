@@ -34,6 +34,7 @@ public:
 private:
     int fd_ = -1;
     int removed_ = 0;
+    bool named_ = false;  // holds it alone, its name written in it
 };
 
 // A section's hold on its files in a shared folder: FOLDER/.tessera/sections/NAME.lock (held by

@@ -88,8 +88,11 @@ TEST_CASE("runs killed at random moments leave only whole files and resume to id
         interrupted += WIFSIGNALED(status);
         INFO("round " << round << ", signal " << sig);
         if (sig != SIGKILL) CHECK(temporaries(out, pid).empty());  // an interrupted run removes its own
-        // The run started when it holds the lock ("PID on HOST", written after removing stale temporaries).
-        if (fs::exists(out / ".tessera/lock") && test::read_file(out / ".tessera/lock").rfind(std::to_string(pid) + " on ", 0) == 0) {
+        // The run started when it holds the lock ("PID on HOST", written after removing stale
+        // temporaries, and cleared when a run ends), or when it finished before the signal came.
+        const bool finished = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (finished || (fs::exists(out / ".tessera/lock") &&
+                         test::read_file(out / ".tessera/lock").rfind(std::to_string(pid) + " on ", 0) == 0)) {
             for (const pid_t earlier : killed) CHECK(temporaries(out, earlier).empty());
             started_after_kill += !killed.empty();
             killed.clear();

@@ -162,3 +162,21 @@ TEST_CASE("a symlink at an output path is replaced, never followed", "[job][runn
     CHECK(fs::is_regular_file(fs::symlink_status(dir.path / "out/a.png")));
     CHECK(test::read_file(dir.path / "out/a.png").rfind("\x89PNG", 0) == 0);
 }
+
+TEST_CASE("two runs into two folders leave every file the same, the run's own record (.tessera) included", "[job][runner]") {
+    test::TempDir dir;
+    test::write_file(dir.path / "a.toml", tile_job("a", 1));
+    for (const char* out : {"one", "two"})
+        REQUIRE(test::tessera("run " + quote(dir.path / "a.toml") + " --quiet --out " + quote(dir.path / out)).exit_code == 0);
+    // A batch task's section lock too: it names its holder only while held.
+    REQUIRE(test::tessera("run " + quote(dir.path / "a.toml") + " --quiet --section a --out " + quote(dir.path / "two")).exit_code == 0);
+    std::vector<std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir.path / "one"))
+        if (e.is_regular_file()) files.push_back(fs::relative(e.path(), dir.path / "one").string());
+    CHECK(std::count(files.begin(), files.end(), ".tessera/lock") == 1);
+    for (const auto& f : files) {
+        INFO(f);
+        CHECK(test::read_file(dir.path / "one" / f) == test::read_file(dir.path / "two" / f));
+    }
+    CHECK(test::read_file(dir.path / "two/.tessera/sections/a.lock").empty());
+}

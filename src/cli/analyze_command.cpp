@@ -302,7 +302,7 @@ int analyze_command(const Args& args) {
     po::options_description desc("Options");
     std::vector<std::string> files;
     std::string out_dir, size, repeat, warp_text;
-    desc.add_options()("samples", po::value(&files)->required(),
+    desc.add_options()("samples", po::value(&files),
                        "samples CSVs (x_mm,y_mm,class,angle_deg,a_mm,b_mm), runs of one tile")(
         "size", po::value(&size),
         "W,H: the tile in mm (default: from the CSV's '# repeat=' line, else the points' bounding box, no wrap)")(
@@ -320,6 +320,7 @@ int analyze_command(const Args& args) {
                        "tessera analyze SAMPLES.csv... [--size W,H] [--repeat KIND] [--warp auto|SX,SY] [--out DIR] [--json]",
                        desc, pos, vm))
         return 0;
+    if (files.empty()) throw Error("tessera analyze: no samples file given (see --help)");
 
     std::vector<Run> runs;
     for (const std::string& f : files) runs.push_back(read_run(f, vm, size, repeat));
@@ -350,11 +351,17 @@ int analyze_command(const Args& args) {
 
     std::vector<Figures> figures;
     if (!out_dir.empty()) {
-        // Every picture is made before the first is written, so a failure leaves none.
+        // Every picture is made before the first is written, and they are committed as a set,
+        // so a failure leaves none.
         figures = make_figures(out_dir, fs::path(files[0]).stem().string(), spectra);
+        std::vector<fs::path> targets;
+        for (const Figures& f : figures)
+            if (!f.radial_png.empty()) targets.push_back(f.spectrum_png), targets.push_back(f.radial_png);
+        OutputSet set(targets);
         for (const Figures& f : figures)
             if (!f.radial_png.empty())
                 write_file_atomic(f.spectrum_png, f.spectrum_bytes), write_file_atomic(f.radial_png, f.radial_bytes);
+        set.commit();
     }
     if (vm.count("json"))
         std::cout << to_json(runs, analyses, warp, spectra, figures);

@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
     run("  relaxed, 8 rounds", tile, {circle(1), circle(1), circle(1)}, seeds, 8);
     run("mixed sizes 1:3 (r = 0.6, 1.8 mm), 1:1", tile, {circle(0.6), circle(1.8)}, seeds);
     run("mixed sizes 1:3, 3 classes (0.6, 1.2, 1.8)", tile, {circle(0.6), circle(1.2), circle(1.8)}, seeds);
+    // Motifs of 1:10 sizes, 100 small to each big one (about 83 k samples): the union's
+    // low power is mostly the big motifs' (each displaces about 30 small ones).
+    run("mixed sizes 1:10 (r = 0.1, 1 mm), 100:1", tile, {circle(0.1, 100), circle(1)}, seeds);
     std::vector<ClassParams> aniso;
     for (int i = 0; i < 3; ++i) {
         ClassParams c;

@@ -26,7 +26,11 @@
 //   1.25 rather than 2, 1.15 in anisotropic multi-class tiles): denser tiles, as blue.
 // - Where no trial of the class furthest below its share fits around p, the runner-up
 //   class gets trials of p's kFallbackAttempts (while its share stays within 2 %) before
-//   p retires, so gaps too small for one class take another (issue 9 item 4).
+//   p retires, so gaps too small for one class take another (issue 9 item 4). A p whose
+//   runner-up is held back by that 2 % does not retire but waits until the active list is
+//   empty, then gets its trials again with the shares free: mixed sizes 1:10 (r = 0.2 and
+//   2 mm, 100:1, 8 seeds) left 0.04-1.6 % of the tile free for a small element, in holes
+//   of several mm beside the big ones; now 0.04-0.06 % (tests/sampler/mixed_sizes_test.cpp).
 // - A density map (density_map.hpp) scales the metric exclusion of its classes by the
 //   mean of the two samples' factors, and the trial annulus by the parent's.
 // - A trial outside a bounded tile counts as a failed attempt (the thesis loops), so a
@@ -717,16 +721,30 @@ std::vector<Sample> Sampler::run() {
     std::int32_t budget_of = -1;
     int budget = 0, fallback = 0;
     const int k = t_.anisotropic ? std::max(1, options_.k * kTrialsAnisotropic / kTrialsPer) : options_.k;
-    while (!active.empty()) {
+    // Samples around which the wanted class did not fit while the runner-up was held back
+    // by the share tolerance: retiring them would leave their gaps empty for good, and such
+    // gaps gather where a big class lags (mixed sizes 1:10: holes of several mm beside the
+    // big motifs, where the fronts close). They wait here and, once the active list is
+    // empty, come back once more with the tolerance lifted, in the order they waited.
+    std::vector<std::int32_t> held;
+    bool tolerance = true;
+    for (;;) {
+        if (active.empty()) {
+            if (!tolerance || held.empty()) break;
+            tolerance = false;
+            active.assign(held.begin(), held.end());
+            budget_of = -1;  // each gets a fresh budget
+        }
         const std::int32_t p = active.front();
         if (p != budget_of) budget_of = p, budget = k, fallback = kFallbackAttempts;
         // The class furthest below its share (eq. 3.8); where it does not fit around p, the
         // runner-up gets a few attempts too, so that gaps too small for one class take another.
-        bool found = try_class(p, next_class_, budget, t);
+        bool found = try_class(p, next_class_, budget, t), held_back = false;
         if (!found && t_.n > 1) {
             const int wanted = next_class_, other = runner_up(wanted);
-            if ((count_[other] + 1) / t_.ratio[other] <= kShareTolerance * (count_[wanted] + 1) / t_.ratio[wanted])
-                found = try_class(p, other, fallback, t);
+            held_back = tolerance && (count_[other] + 1) / t_.ratio[other] >
+                                         kShareTolerance * (count_[wanted] + 1) / t_.ratio[wanted];
+            if (!held_back) found = try_class(p, other, fallback, t);
             if (!found) next_class_ = wanted;
         }
         if (found) {
@@ -734,6 +752,7 @@ std::vector<Sample> Sampler::run() {
             accept(t);
         } else {
             active.pop_front();
+            if (held_back) held.push_back(p);
         }
     }
     if (options_.progress) options_.progress(out_.size());

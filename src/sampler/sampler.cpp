@@ -10,20 +10,21 @@
 // - Metric axes add the two proxies' sizes instead of averaging them (see metric.hpp).
 // - Active samples are taken first in, first out, and each one in turn until it is full:
 //   it gets k = 16 trials in all (Options::k; 10 in anisotropic multi-class tiles, see
-//   kOuterAnisotropic), and kFallbackAttempts more for runner-up
+//   kTrialsAnisotropic), and kFallbackAttempts more for runner-up
 //   classes, accepting every one that fits, then retires (the thesis picks a random
 //   active sample and retires it after k = 30 misses in a row). Its trials turn by the
 //   golden angle from a random start, so even a few of them spread evenly around it. The
 //   same budget covers every sample about equally and fills tiles as densely
-//   (bench_quality_bench: one class of circles rho 0.80, coverage 0.58 against 0.79 and
-//   0.57 with the thesis's rule at k = 30) with 16 trials a sample instead of 36; and
+//   (bench_quality_bench, annulus R = 1.25: one class of circles rho 0.80, coverage 0.58
+//   against 0.79 and 0.57 with the thesis's rule at k = 30) with 16 trials a sample instead of 36; and
 //   neighbours are accepted close in time, so they lie close in memory.
 // - GenerateTrial draws the trial from its acceptance region {d(p,t) >= 1, d(t,p) >= 1,
 //   d(p,t) < R or d(t,p) < R} directly (an annulus in the frame of p or of t; its radius
 //   uniform in [1, R), which needs no square root and measured as blue as uniform by
 //   area) instead of rejection from the square [-2r, 2r]^2: no wasted draws,
-//   and it also covers elongated metric ellipses. The annulus is narrower (R = kOuter =
-//   1.25 rather than 2, 1.15 in anisotropic multi-class tiles): denser tiles, as blue.
+//   and it also covers elongated metric ellipses. The annulus is narrower (R = 1.15 rather
+//   than 2; 1.25 where class sizes differ by more than 1:2, see kOuter): denser tiles, as
+//   blue.
 // - Where no trial of the class furthest below its share fits around p, the runner-up
 //   class gets trials of p's kFallbackAttempts (while its share stays within 2 %) before
 //   p retires, so gaps too small for one class take another (issue 9 item 4). A p whose
@@ -76,20 +77,28 @@ constexpr double kShareTolerance = 1.02;
 // Trials for runner-up classes per active sample p, besides its k: 5 of them fill gaps too
 // small for the wanted class (30 cost a third more time for +0.01 coverage).
 constexpr int kFallbackAttempts = 5;
-// Outer radius of the trial annulus 1 <= d < kOuter (metric units; Bridson uses 2, the
-// first tile 1.5). Closer trials pack denser: with one class of circles 1.25 covers 0.57
-// of the tile against 0.52 for 1.5 (bench_quality_bench), the low-frequency power stays
-// as low (0.064 against 0.066) and the spectrum's peak rises only from 2.1 to 2.4.
-constexpr double kOuter = 1.25;
-// Tiles of several classes, not all circles (Tables::anisotropic): a narrower annulus and
-// fewer trials. There 95 % of the 21 trials per accepted sample (k = 16) are rejected; with
-// R = 1.15 and 10 of every 16 trials, bench_sampler_bench's 6 classes with flow measured
-// 321-345 k samples/s against 252-280 k, and bench_quality_bench (20 seeds) coverage 0.410
-// against 0.412, union rho 0.413 against 0.414, class rho as high, the union's
-// low-frequency power 0.186 against 0.163 (white noise: 1); 3 randomly turned classes
-// (10 seeds) coverage 0.350 against 0.357. The narrower annulus alone fills denser and
-// the fewer trials alone sparser (10 seeds: R = 1.15 at k = 16 0.423, k = 12 at R = 1.25 0.405).
-constexpr double kOuterAnisotropic = 1.15;
+// Outer radius R of the trial annulus 1 <= d < R (metric units; Bridson uses 2, the first
+// tile 1.5). Closer trials pack denser: with one class of circles R = 1.25 covered 0.57 of
+// the tile against 0.52 for 1.5, the low-frequency power as low and the spectrum's peak
+// only from 2.1 to 2.4; R = 1.15 covers 0.597 against 0.575 for 1.25, rho 0.811 against
+// 0.796 (bench_quality_bench, 20 seeds), as blue (low-frequency power 0.041 against
+// 0.043) and as fast (bench_sampler_bench); 3 equal classes and sizes 1:1.5 or 1:2 gain
+// as much. Where class sizes differ more, a narrow annulus gathers the big elements in
+// bands along the growing front with few between them: low-frequency power of the union
+// +17 % for sizes 1:3 (9 small to 1 big; ellipses +6 %), +20 % for 1:5, x 3 for 1:10 (100
+// to 1: 3.7 -> 11.5, the big class's 0.23 -> 0.52, 5 seeds), for 0.01-0.03 more coverage.
+// So R = kOuter when the classes' spaced sizes s sqrt(a b) lie within kSizeSpread of each
+// other, kOuterMixedSizes otherwise.
+constexpr double kOuter = 1.15, kOuterMixedSizes = 1.25, kSizeSpread = 2;
+// Tiles of several classes, not all circles (Tables::anisotropic): 10 of every 16 trials.
+// There 95 % of the 21 trials per accepted sample (k = 16) are rejected; with 10 of every
+// 16 trials and R = 1.15 (against 16 and R = 1.25), bench_sampler_bench's 6 classes with
+// flow measured 321-345 k samples/s against 252-280 k, and bench_quality_bench (20 seeds)
+// coverage 0.410 against 0.412, union rho 0.413 against 0.414, class rho as high, the
+// union's low-frequency power 0.186 against 0.163 (white noise: 1); 3 randomly turned
+// classes (10 seeds) coverage 0.350 against 0.357. The narrower annulus alone fills denser
+// and the fewer trials alone sparser (10 seeds: R = 1.15 at k = 16 0.423, k = 12 at
+// R = 1.25 0.405).
 constexpr int kTrialsAnisotropic = 10, kTrialsPer = 16;  // of every kTrialsPer of Options::k
 // The trials around one pick turn by the golden angle from a random start: directions
 // spread evenly over the circle for any number of trials (cf. Roberts' stratified ring).
@@ -116,7 +125,7 @@ void validate(const Repeat& repeat, const std::vector<ClassParams>& classes, con
 // Per class and per class pair constants, flat and indexed [i * n + j].
 struct Tables {
     int n = 0;
-    bool anisotropic = false;  // several classes, not all circles (kOuterAnisotropic)
+    bool anisotropic = false;  // several classes, not all circles (kTrialsAnisotropic)
     double outer = kOuter;     // the trial annulus 1 <= d < outer
     std::vector<double> ratio;
     std::vector<double> a, b;                // raw semi-axes
@@ -159,7 +168,12 @@ Tables make_tables(const std::vector<ClassParams>& classes) {
         t.fixed_rad.push_back(c.angle_deg * kPi / 180);
         t.anisotropic |= n > 1 && c.a != c.b;
     }
-    if (t.anisotropic) t.outer = kOuterAnisotropic;
+    double smallest = INFINITY, largest = 0;
+    for (const auto& c : classes) {
+        const double size = c.spacing * std::sqrt(c.a * c.b);
+        smallest = std::min(smallest, size), largest = std::max(largest, size);
+    }
+    if (largest > kSizeSpread * smallest) t.outer = kOuterMixedSizes;
     // Half-extents of a box that holds an ellipse of class j with axes (ea, eb) at any
     // angle the class can take: its fixed box, else the circumscribed circle.
     const auto extent = [&](int j, double ea, double eb, bool x) {

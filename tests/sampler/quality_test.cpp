@@ -50,3 +50,15 @@ TEST_CASE("layouts reach issue 9's spacing and coverage bars under every repeat"
         }
     }
 }
+
+TEST_CASE("trials within 1.15 radii pack one class of circles denser than within 1.25", "[sampler][quality]") {
+    // 100 x 100 mm, seeds 100-119: R = 1.25 gave coverage 0.570-0.582 and rho 0.793-0.801,
+    // R = 1.15 gives 0.591-0.603 and 0.807-0.815 (the bars lie between the two).
+    const Repeat r = straight_repeat(100, 100);
+    for (std::uint64_t seed = 100; seed < 105; ++seed) {
+        const Analysis one = run(r, {circle(1)}, seed);
+        INFO("seed " << seed << ": coverage " << one.all.coverage << ", rho " << one.all.rho);
+        CHECK(one.all.coverage >= 0.586);
+        CHECK(one.all.rho >= 0.804);
+    }
+}

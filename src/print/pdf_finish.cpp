@@ -6,6 +6,7 @@
 
 #include "print/icc.hpp"
 #include "print/pdf_cmyk.hpp"
+#include "print/provenance.hpp"
 #include "print/xmp.hpp"
 
 namespace tessera::print {
@@ -73,9 +74,9 @@ std::string finish_pdf(const std::string& bytes, const PrintSettings& print, con
     const Provenance& prov = print.provenance;
     std::string keywords;
     for (const auto& [key, value] : prov.fields()) keywords += (keywords.empty() ? "" : ", ") + key + "=" + value;
-    const std::string producer = "Tessera " TESSERA_VERSION " (libqpdf " + QPDF::QPDFVersion() + ")";
+    const std::string producer = std::string(kSoftware) + " (libqpdf " + QPDF::QPDFVersion() + ")";
     info.replaceKey("/Title", Handle::newUnicodeString(title));
-    info.replaceKey("/Creator", Handle::newUnicodeString("Tessera " TESSERA_VERSION));
+    info.replaceKey("/Creator", Handle::newUnicodeString(kSoftware));
     info.replaceKey("/Producer", Handle::newUnicodeString(producer));
     info.replaceKey("/CreationDate", Handle::newString(kPdfDate));
     info.replaceKey("/ModDate", Handle::newString(kPdfDate));
@@ -92,7 +93,7 @@ std::string finish_pdf(const std::string& bytes, const PrintSettings& print, con
     x.title = title;
     x.description = text_of(info, "/Subject");
     x.keywords = text_of(info, "/Keywords");
-    x.creator_tool = "Tessera " TESSERA_VERSION;
+    x.creator_tool = kSoftware;
     x.producer = producer;
     x.date = kXmpDate;
     x.document_id = stable_uuid(title + "\n" + prov.text() + "\n" + print.profile);

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "print/provenance.hpp"
 #include "print/xmp.hpp"
 
 namespace tessera::print {
@@ -14,7 +15,7 @@ std::string with_svg_metadata(const std::string& svg, const Provenance& provenan
     f.format = "image/svg+xml";
     f.title = title;
     f.description = provenance.text();
-    f.creator_tool = "Tessera " TESSERA_VERSION;
+    f.creator_tool = kSoftware;
     f.provenance = provenance;
     return svg.substr(0, end) + "<metadata id=\"tessera-provenance\">\n" + xmp_rdf(f) + "</metadata>\n" + svg.substr(end);
 }

@@ -3,6 +3,7 @@
 // same bytes.
 #include <cairo-pdf.h>
 
+#include "print/provenance.hpp"
 #include "print/swatch_export.hpp"
 #include "print/swatch_sheet.hpp"
 #include "print/tile_cairo.hpp"
@@ -24,7 +25,7 @@ std::string encode_pdf(const std::vector<Rgb>& colors) {
     {
         const SurfacePtr surface(cairo_pdf_surface_create_for_stream(append, &bytes, S::kPageW * kPt, S::kPageH * kPt));
         cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
-        cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "Tessera " TESSERA_VERSION);
+        cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, kSoftware);
         cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, "Tessera palette");
         check_surface(surface.get(), "cannot create the swatch PDF");
         {

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/parallel.hpp"
+#include "print/provenance.hpp"
 
 namespace tessera::print {
 
@@ -49,7 +50,7 @@ void write_tiff(const std::filesystem::path& path, const Raster& r, const TiffOp
         TIFFSetField(tif, TIFFTAG_RESOLUTIONUNIT, RESUNIT_INCH);
         TIFFSetField(tif, TIFFTAG_XRESOLUTION, float(r.dpi));
         TIFFSetField(tif, TIFFTAG_YRESOLUTION, float(r.dpi));
-        TIFFSetField(tif, TIFFTAG_SOFTWARE, "Tessera " TESSERA_VERSION);
+        TIFFSetField(tif, TIFFTAG_SOFTWARE, kSoftware);
         if (!options.description.empty()) TIFFSetField(tif, TIFFTAG_IMAGEDESCRIPTION, options.description.c_str());
         TIFFSetField(tif, TIFFTAG_ICCPROFILE, std::uint32_t(icc.size()), icc.data());
         if (channels == 4 && !cmyk) {

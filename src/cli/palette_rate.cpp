@@ -37,9 +37,11 @@ int palette_rate(const Args& args) {
         const auto rows = read_palette_csv(csv, false);
         const Model m = load_model_option(model_path);
         // --out always gets the CSV; --json prints the object on stdout, with or without --out.
+        // Each is made only when it goes somewhere (a big CSV's text is most of the output work).
+        const bool csv_text = !out.empty() || !json;
         JsonWriter w;
-        std::string text = "line,colors,rating\n";
-        w.begin_object().key("n").integer(static_cast<long long>(rows.size())).key("ratings").begin_array();
+        std::string text = csv_text ? "line,colors,rating\n" : "";
+        if (json) w.begin_object().key("n").integer(static_cast<long long>(rows.size())).key("ratings").begin_array();
         // Rated in blocks on threads, printed in order: the output does not depend on --jobs.
         std::vector<double> ratings(rows.size());
         constexpr size_t kBlock = 4096;
@@ -51,12 +53,16 @@ int palette_rate(const Args& args) {
         for (size_t k = 0; k < rows.size(); ++k) {
             const auto& row = rows[k];
             const double r = ratings[k];
-            w.begin_object().key("line").integer(row.line).key("rating").number(r).key("colors");
-            json_colors(w, row.palette);
-            w.end_object();
-            (text += std::to_string(row.line)) += ',';
-            for (int i = 0; i < row.palette.size; ++i) (text += i ? " " : "") += to_hex(row.palette[i]);
-            ((text += ',') += json_number(r)) += '\n';
+            if (json) {
+                w.begin_object().key("line").integer(row.line).key("rating").number(r).key("colors");
+                json_colors(w, row.palette);
+                w.end_object();
+            }
+            if (csv_text) {
+                (text += std::to_string(row.line)) += ',';
+                for (int i = 0; i < row.palette.size; ++i) (text += i ? " " : "") += to_hex(row.palette[i]);
+                ((text += ',') += json_number(r)) += '\n';
+            }
         }
         if (!out.empty()) write_file_atomic(out, text);
         if (json) std::cout << w.end_array().end_object().str() << "\n";
